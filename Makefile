@@ -1,0 +1,39 @@
+# sixpoint: `make reproduce` regenerates every notebook and figure, `make test` checks everything.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+# Real data (Oxford VGG sequences) is read from $SIXPOINT_VGG_DATA; default to the shared copy.
+ifneq ($(wildcard ../shared/data/vgg),)
+SIXPOINT_VGG_DATA ?= $(abspath ../shared/data/vgg)
+endif
+export SIXPOINT_VGG_DATA
+export MPLBACKEND := Agg
+export PYTHONHASHSEED := 0
+
+NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+
+.PHONY: setup reproduce test benchmark clean
+
+setup: $(STAMP)
+
+$(STAMP): environment.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+reproduce: $(STAMP)
+	cd notebooks && ../$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $(NOTEBOOKS))
+
+test: $(STAMP)
+	$(PY) -m pytest sixpoint tests
+	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg
+
+benchmark: $(STAMP)
+	$(PY) benchmarks/accuracy.py
+
+clean:
+	rm -rf $(VENV)

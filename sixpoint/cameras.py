@@ -1,0 +1,55 @@
+"""Camera matrices from a solution (Sec. V-A).
+
+In the canonical frames -- points 1-5 at the basis of P^3, image points 1-4 at the basis of
+P^2 -- the camera of image j is
+
+    C^(j) = [[c11, 0, 0, 1], [0, c22, 0, 1], [0, 0, c33, 1]],
+    c11 = u5 k - 1,  c22 = v5 k - 1,  c33 = w5 k - 1,
+
+with ``k`` fixed by the sixth point.  The paper gives ``k`` by either of two ratios (equal by
+relation (3)); :func:`camera_scale` takes the least-squares value of all three equations
+``(k s + g) x p6 = 0``, which equals both when they are defined and stays defined when one of
+them is 0/0.  The camera in pixels is ``A^-1 C`` with ``A`` the plane collineation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["camera_scale", "paper_camera_scales", "canonical_camera", "pixel_camera"]
+
+
+def camera_scale(point, p5, p6):
+    """``k^(j)`` for a solution ``point`` (4,) and the canonical images ``p5``, ``p6`` (3,)."""
+    point, p5, p6 = (np.asarray(v) for v in (point, p5, p6))
+    xyz, t = point[:3], point[3]
+    s = xyz * p5               # C P = k s + g
+    g = t - xyz
+    a = np.cross(s, p6)
+    b = np.cross(g, p6)
+    return -(a @ b) / (a @ a)  # plain (not conjugated) products: exact for complex roots too
+
+
+def paper_camera_scales(invariants, p5, p6):
+    """The paper's two expressions for ``k^(j)`` (Sec. V-A), from ``(alpha, beta, gamma)``."""
+    alpha, beta, gamma = invariants
+    u5, v5, w5 = p5
+    u6, v6, w6 = p6
+    first = ((u6 - w6) + w6 * alpha - u6 * gamma) / (u5 * w6 * alpha - u6 * w5 * gamma)
+    second = ((u6 - v6) + v6 * alpha - u6 * beta) / (u5 * v6 * alpha - u6 * v5 * beta)
+    return first, second
+
+
+def canonical_camera(k, p5) -> np.ndarray:
+    """``C^(j)`` (3, 4) of Sec. V-A from ``k`` and ``(u5, v5, w5)``."""
+    c = np.asarray(p5) * k - 1
+    camera = np.zeros((3, 4), dtype=np.result_type(c, float))
+    camera[[0, 1, 2], [0, 1, 2]] = c
+    camera[:, 3] = 1
+    return camera
+
+
+def pixel_camera(camera, collineation) -> np.ndarray:
+    """The camera in the image's own coordinates, ``A^-1 C``, unit Frobenius norm."""
+    pixel = np.linalg.solve(collineation, camera)
+    return pixel / np.linalg.norm(pixel)

@@ -1,0 +1,97 @@
+"""Projective reconstruction of n points from V >= 2 cameras (Sec. V-B).
+
+Each view gives the two linear equations ``x (P^3 . X) - P^1 . X = 0`` and
+``y (P^3 . X) - P^2 . X = 0`` (the paper writes them for the canonical cameras of Sec. V-A); the
+point is the least-squares solution of the 2V homogeneous equations, i.e. the right singular
+vector of the smallest singular value.  Image coordinates are first normalised per view
+(centroid 0, unit mean distance) and each row scaled to unit norm, for conditioning.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import _as_real_array, as_point_stack
+from .collineations import normalizing_similarity
+
+__all__ = ["reconstruct", "reprojection_errors", "check_cameras"]
+
+
+def check_cameras(cameras, name: str = "cameras", views: int | None = None) -> np.ndarray:
+    """Validate a (V, 3, 4) stack of finite rank-3 cameras."""
+    array = _as_real_array(cameras, name)
+    if array.ndim != 3 or array.shape[1:] != (3, 4):
+        raise ValueError(f"`{name}` must have shape (V, 3, 4), got {array.shape}")
+    if views is not None and array.shape[0] < views:
+        raise ValueError(f"`{name}` must hold at least {views} cameras, got {array.shape[0]}")
+    for j, camera in enumerate(array):
+        singular = np.linalg.svd(camera, compute_uv=False)
+        if singular[-1] <= 1e-12 * singular[0]:
+            raise ValueError(f"`{name}[{j}]` has rank below 3")
+    return array
+
+
+def reconstruct(cameras, tracks) -> np.ndarray:
+    """Triangulate n points seen in V >= 2 views by linear least squares.
+
+    Parameters
+    ----------
+    cameras : array_like, shape (V, 3, 4)
+        Projection matrices (any projective frame, e.g. ``Solution.cameras``).
+    tracks : array_like, shape (V, n, 2) or (V, n, 3)
+        The n points in each view, pixels or homogeneous, in the cameras' image coordinates.
+
+    Returns
+    -------
+    points : ndarray, shape (n, 4)
+        Homogeneous points, unit norm, in the cameras' space frame.
+
+    Raises
+    ------
+    ValueError
+        Shapes that disagree, fewer than 2 views, a rank-deficient camera, NaN or infinity.
+    TypeError
+        Non-numeric input.
+
+    References
+    ----------
+    Quan (1995), Sec. V-B; Hartley and Zisserman, Multiple View Geometry, Sec. 12.2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sixpoint import reconstruct
+    >>> from sixpoint.simulation import random_problem, project
+    >>> problem = random_problem(rng=1)
+    >>> X = reconstruct(problem.cameras, problem.views)
+    >>> bool(np.allclose(project(problem.cameras, X), problem.views, atol=1e-8))
+    True
+    >>> reconstruct(problem.cameras[:1], problem.views[:1])
+    Traceback (most recent call last):
+    ...
+    ValueError: `cameras` must hold at least 2 cameras, got 1
+    """
+    cams = check_cameras(cameras, views=2)
+    stack = as_point_stack(tracks, "tracks", (2, 3), min_count=1, views=len(cams))
+    rows = []
+    for camera, view in zip(cams, stack):
+        if np.any(np.abs(view[:, 2]) <= 1e-12 * np.abs(view).max(axis=1)):
+            raise ValueError("`tracks` contains a point at infinity")
+        similarity = normalizing_similarity(view) if len(view) > 1 else np.eye(3)
+        camera = similarity @ camera
+        x = view @ similarity.T
+        x = x[:, :2] / x[:, 2:]
+        rows.append(x[:, :1] * camera[2] - camera[0])   # (n, 4)
+        rows.append(x[:, 1:] * camera[2] - camera[1])
+    system = np.stack(rows, axis=1)                      # (n, 2V, 4)
+    system /= np.linalg.norm(system, axis=2, keepdims=True)
+    _, _, vt = np.linalg.svd(system)
+    points = vt[:, -1, :]
+    return points * np.sign(points[:, -1:] + (points[:, -1:] == 0))
+
+
+def reprojection_errors(cameras, points, tracks) -> np.ndarray:
+    """Pixel distance (V, n) between ``tracks`` (V, n, 2) and the projected ``points`` (n, 4)."""
+    projected = np.einsum("vij,nj->vni", np.asarray(cameras), np.asarray(points))
+    projected = projected[..., :2] / projected[..., 2:]
+    return np.linalg.norm(projected - np.asarray(tracks)[..., :2], axis=-1)

@@ -1,0 +1,162 @@
+"""Six points in three views: every solution, with its cameras (Sec. IV-V)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
+from .cameras import camera_scale, canonical_camera, pixel_camera
+from .invariants import _normalized, canonical_view, invariants_from_coordinates
+from .polish import polish_point
+from .routes.p5_pencil import solve_p5_pencil
+from .routes.quan_cubic import solve_quan_cubic
+
+__all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "solve_three_views", "view_invariants",
+           "canonical_points"]
+
+#: The solver routes: the paper's cubic (Sec. IV-B/C) and the P^5 pencil (Sec. IV-E).
+METHODS = {"cubic": solve_quan_cubic, "p5": solve_p5_pencil}
+#: The default route, the more accurate on ``benchmarks/accuracy.py`` (see README).
+DEFAULT_METHOD = "p5"
+#: A root counts as real when its imaginary part is below this, relative to its modulus.
+REAL_TOLERANCE = 1e-8
+
+
+@dataclass(frozen=True)
+class Solution:
+    """One solution of the six-point three-view problem.
+
+    Attributes
+    ----------
+    invariants : ndarray, shape (3,)
+        ``(alpha, beta, gamma) = (X/T, Y/T, Z/T)`` of point 6 in the frame of points 1-5.
+    point : ndarray, shape (4,)
+        Homogeneous ``(X, Y, Z, T)``, unit norm.
+    cameras : ndarray, shape (3, 3, 4)
+        Each view's projection matrix in that image's own coordinates, acting on the canonical
+        space frame (points 1-5 at the standard basis and ``(1, 1, 1, 1)``).
+    points : ndarray, shape (6, 4)
+        The six points in that frame.
+    is_real : bool
+        False for a complex root (returned only with ``include_complex=True``); its arrays are
+        then complex.
+    method : str
+        The route that found it.
+    """
+
+    invariants: np.ndarray
+    point: np.ndarray
+    cameras: np.ndarray
+    points: np.ndarray
+    is_real: bool
+    method: str
+
+
+def canonical_points(point) -> np.ndarray:
+    """The six points (6, 4) of the canonical frame, the sixth being ``point`` (4,)."""
+    point = np.asarray(point)
+    basis = np.vstack([np.eye(4), np.ones((1, 4))]).astype(point.dtype)
+    return np.vstack([basis, point[None]])
+
+
+def view_invariants(views, name: str = "views"):
+    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6)."""
+    canon = [canonical_view(view, f"{name}[{j}]") for j, view in enumerate(views)]
+    collineations = np.array([c[0] for c in canon])
+    p5 = np.array([c[1] for c in canon])
+    p6 = np.array([c[2] for c in canon])
+    invariants = np.array([_normalized(i) for i in invariants_from_coordinates(p5, p6)])
+    return collineations, p5, p6, invariants
+
+
+def _check_independent(invariants: np.ndarray, name: str) -> None:
+    singular = np.linalg.svd(invariants, compute_uv=False)
+    if singular[-1] < RELATIVE_TOLERANCE * singular[0]:
+        raise DegenerateConfigurationError(
+            f"`{name}`: the views' invariant relations (3) are linearly dependent (two views "
+            "seen from the same centre, or a critical configuration); the solutions form a "
+            "continuum"
+        )
+
+
+def solve_three_views(views, *, method: str = DEFAULT_METHOD,
+                      include_complex: bool = False) -> list[Solution]:
+    """Invariants and cameras from six points seen in three uncalibrated views.
+
+    Each view's points 1-4 go to the canonical basis of P^2 (plane collineation), giving the
+    relative invariants of relation (3); the three relations are solved for ``X : Y : Z : T``
+    of point 6 in the frame of points 1-5 (at most three solutions), each root is polished by
+    Newton steps on (4)-(6), and the cameras follow by Sec. V-A.
+
+    Parameters
+    ----------
+    views : array_like, shape (3, 6, 2) or (3, 6, 3)
+        The same six points in three images, pixels or homogeneous.
+    method : {"p5", "cubic"}
+        ``"cubic"``: the paper's route (resultants, cubic (9) in X/T, then (10) and (4));
+        ``"p5"``: the P^5 pencil of the remark in Sec. IV-E.  See README for their accuracy.
+    include_complex : bool
+        Also return complex roots (``Solution.is_real`` False).
+
+    Returns
+    -------
+    solutions : list of Solution
+        One per real solution (never more than three), sorted by ``alpha``; complex ones
+        after them when requested.
+
+    Raises
+    ------
+    ValueError
+        Wrong shape, NaN or infinity, not three views of six points, unknown ``method``.
+    TypeError
+        Non-numeric input.
+    DegenerateConfigurationError
+        Coincident points, three collinear points among an image's points 1-4, a point at
+        infinity, or views whose relations (3) are dependent.
+
+    References
+    ----------
+    Quan (1995), Sec. IV-D (algorithm) and V-A (cameras).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sixpoint import solve_three_views, space_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0)
+    >>> solutions = solve_three_views(problem.views)
+    >>> truth = space_invariants(problem.points)
+    >>> any(np.allclose(s.invariants, truth, rtol=1e-9) for s in solutions)
+    True
+    >>> solve_three_views(problem.views[:2])
+    Traceback (most recent call last):
+    ...
+    ValueError: `views` must hold exactly 3 views, got 2
+    """
+    if method not in METHODS:
+        raise ValueError(f"`method` must be one of {sorted(METHODS)}, got {method!r}")
+    stack = as_point_stack(views, "views", (2, 3), count=6, views=3)
+    collineations, p5, p6, invariants = view_invariants(stack)
+    _check_independent(invariants, "views")
+    roots = METHODS[method](invariants)
+    solutions = []
+    for root in roots:
+        is_real = bool(np.all(np.abs(root.imag) <= REAL_TOLERANCE * np.abs(root).max()))
+        if not is_real and not include_complex:
+            continue
+        point = polish_point(root.real if is_real else root, invariants)
+        if is_real:
+            point = point * np.sign(point[np.argmax(np.abs(point))])
+        cameras = np.array([
+            pixel_camera(canonical_camera(camera_scale(point, p5[j], p6[j]), p5[j]),
+                         collineations[j])
+            for j in range(3)
+        ])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            invariants_of_root = point[:3] / point[3]
+        solutions.append(Solution(invariants_of_root, point, cameras, canonical_points(point),
+                                  is_real, method))
+    solutions.sort(key=lambda s: (not s.is_real, float(np.real(s.invariants[0]))))
+    return solutions
