@@ -1,16 +1,239 @@
-"""The simulation study of Sec. VI-A: the paper's six points, the rig, noise and tables."""
+"""The simulation study of Sec. VI-A: noise protocols, Tables I-V and the distance study.
+
+Two noise protocols, both seeded through ``rng``:
+
+* ``"paper"`` -- one uniform draw ``U`` in [-1, 1] for all 9 x 6 x 2 image coordinates, scaled by
+  the noise level ``k`` (noise = ``k U``).  Tables I and II (at +-1.5) then share their rows
+  {1,2,3} and {4,5,6} with the +-1.5 rows of Tables III and IV, as the paper's printed tables do.
+* ``"monte-carlo"`` -- ``draws`` independent uniform draws of +-k px per table cell.
+
+When several real solutions occur, the one closest to the ground truth (Euclidean distance of
+``(alpha, beta, gamma)``) is reported, as in the paper, with the number of real solutions.
+"""
 
 from __future__ import annotations
 
-import numpy as np
+import itertools
 
-__all__ = ["paper_points"]
+import numpy as np
+import pandas as pd
+
+from ._validation import DegenerateConfigurationError
+from .invariants import space_invariants
+from .rig import read_rig, rig_centres, load_rig_parameters
+from .simulation import project
+from .solve import solve_three_views
+
+__all__ = ["PAPER_POINTS", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
+           "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
+           "solve_closest", "table_one", "table_two", "noise_table", "monte_carlo",
+           "monte_carlo_table", "triplet_spread_deg", "distance_study"]
 
 #: The six points of Sec. VI-A.1 (cm).
 PAPER_POINTS = ((2.0, 0.0, 12.0), (0.0, 6.0, 0.0), (12.0, 0.0, 14.0),
                 (0.0, 6.0, 6.0), (-1.5, 19.5, 0.0), (0.0, 12.0, 12.0))
+TABLE_I_TRIPLETS = ((1, 2, 3), (4, 5, 6), (1, 3, 5), (5, 7, 9), (1, 4, 8), (2, 5, 8), (1, 5, 9))
+TABLE_II_TRIPLETS = ((4, 6, 7), (4, 5, 6), (5, 6, 7), (4, 5, 7))
+NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
+#: Seed of the single "paper" protocol draw used by the notebooks.
+PAPER_SEED = 1995
 
 
 def paper_points() -> np.ndarray:
     """The six points (6, 3) of Sec. VI-A.1, in cm."""
     return np.array(PAPER_POINTS)
+
+
+def ground_truth() -> np.ndarray:
+    """``(alpha, beta, gamma)`` of the paper's six points (3,)."""
+    return np.array(space_invariants(paper_points()))
+
+
+def exact_views(cameras=None) -> np.ndarray:
+    """Noise-free images (9, 6, 2) of the six points through the rig."""
+    return project(read_rig() if cameras is None else cameras, paper_points())
+
+
+def paper_noise(rng=PAPER_SEED, shape=(9, 6, 2)) -> np.ndarray:
+    """The "paper" protocol's unit draw ``U``, uniform in [-1, 1]; noise is ``k U``."""
+    return np.random.default_rng(rng).uniform(-1.0, 1.0, shape)
+
+
+def closest_solution(solutions, truth):
+    """``(invariants, n_real)`` of the real solution closest to ``truth``; NaNs if none."""
+    if not solutions:
+        return np.full(3, np.nan), 0
+    best = min(solutions, key=lambda s: np.linalg.norm(s.invariants - truth))
+    return best.invariants, len(solutions)
+
+
+def solve_closest(views, truth, method="p5"):
+    """:func:`closest_solution` of :func:`solve_three_views`; degenerate draws give NaNs, 0."""
+    try:
+        return closest_solution(solve_three_views(views, method=method), truth)
+    except DegenerateConfigurationError:
+        return np.full(3, np.nan), 0
+
+
+def _label(triplet) -> str:
+    return ",".join(str(v) for v in triplet)
+
+
+def table_one(noise=1.5, draw=None, views=None, triplets=TABLE_I_TRIPLETS) -> pd.DataFrame:
+    """Table I: each triplet at +-``noise`` px, ``d_i`` from the mean, summary rows.
+
+    Columns alpha, d1, beta, d2, gamma, d3, unique, n_real; rows the triplets, then mean,
+    sigma (sample, ddof=1), sigma/mean and ground truth.
+    """
+    truth = ground_truth()
+    noisy = (exact_views() if views is None else views) + noise * (
+        paper_noise() if draw is None else draw)
+    rows = {}
+    for t in triplets:
+        inv, n = solve_closest(noisy[[v - 1 for v in t]], truth)
+        rows[_label(t)] = (*inv, n == 1, n)
+    frame = pd.DataFrame.from_dict(rows, orient="index",
+                                   columns=["alpha", "beta", "gamma", "unique", "n_real"])
+    values = frame[["alpha", "beta", "gamma"]].astype(float)
+    mean, sd = values.mean(), values.std(ddof=1)
+    for k, name in enumerate(["alpha", "beta", "gamma"], start=1):
+        frame.insert(frame.columns.get_loc(name) + 1, f"d{k}", values[name] - mean[name])
+    summary = pd.DataFrame([mean, sd, sd / mean, pd.Series(truth, index=mean.index)],
+                           index=["mean", "sigma", "sigma/mean", "ground truth"])
+    return pd.concat([frame, summary])
+
+
+def table_two(noise=1.5, draw=None, views=None, triplets=TABLE_II_TRIPLETS) -> pd.DataFrame:
+    """Table II: every real solution for each triplet; ``closest`` marks the reported one."""
+    truth = ground_truth()
+    noisy = (exact_views() if views is None else views) + noise * (
+        paper_noise() if draw is None else draw)
+    records = []
+    for t in triplets:
+        solutions = solve_three_views(noisy[[v - 1 for v in t]])
+        _, n = closest_solution(solutions, truth)
+        best = min(range(len(solutions)),
+                   key=lambda k: np.linalg.norm(solutions[k].invariants - truth))
+        for k, s in enumerate(solutions):
+            records.append({"triplet": _label(t), "alpha": s.invariants[0],
+                            "beta": s.invariants[1], "gamma": s.invariants[2],
+                            "closest": k == best, "n_real": n})
+    return pd.DataFrame.from_records(records)
+
+
+def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataFrame:
+    """Tables III-V, "paper" protocol: one draw scaled by each level; ``d_i`` from the truth."""
+    truth = ground_truth()
+    exact = (exact_views() if views is None else views)[[v - 1 for v in triplet]]
+    unit = (paper_noise() if draw is None else draw)[[v - 1 for v in triplet]]
+    records = []
+    for k in levels:
+        inv, n = solve_closest(exact + k * unit, truth)
+        records.append({"noise": k, "alpha": inv[0], "d1": inv[0] - truth[0],
+                        "beta": inv[1], "d2": inv[1] - truth[1],
+                        "gamma": inv[2], "d3": inv[2] - truth[2],
+                        "unique": n == 1, "n_real": n})
+    return pd.DataFrame.from_records(records)
+
+
+def monte_carlo(views, truth, noise, draws, rng, method="p5"):
+    """Closest invariants (draws, 3) and real-solution counts (draws,) under +-``noise`` px."""
+    rng = np.random.default_rng(rng)
+    views = np.asarray(views, dtype=float)
+    invariants = np.empty((draws, 3))
+    counts = np.empty(draws, dtype=int)
+    for d in range(draws):
+        invariants[d], counts[d] = solve_closest(
+            views + rng.uniform(-noise, noise, views.shape), truth, method)
+    return invariants, counts
+
+
+def monte_carlo_table(triplet, levels=NOISE_LEVELS, draws=1000, rng=0) -> pd.DataFrame:
+    """Monte Carlo protocol for one triplet: per level mean, sd and percentiles of the errors.
+
+    Columns per invariant ``x``: ``x_mean``, ``x_sd``, ``x_p05``, ``x_p50``, ``x_p95`` of the
+    closest solution; ``unique_share`` the share of draws with one real solution, and
+    ``found_share`` the share whose closest solution is within 10 % (relative) of the truth.
+    """
+    truth = ground_truth()
+    views = exact_views()[[v - 1 for v in triplet]]
+    rngs = np.random.default_rng(rng).spawn(len(levels))
+    records = []
+    for k, generator in zip(levels, rngs):
+        inv, counts = monte_carlo(views, truth, k, draws, generator)
+        record = {"noise": k}
+        for j, name in enumerate(("alpha", "beta", "gamma")):
+            x = inv[:, j]
+            record.update({f"{name}_mean": np.nanmean(x), f"{name}_sd": np.nanstd(x, ddof=1),
+                           f"{name}_p05": np.nanpercentile(x, 5),
+                           f"{name}_p50": np.nanpercentile(x, 50),
+                           f"{name}_p95": np.nanpercentile(x, 95)})
+        relative = np.linalg.norm(inv - truth, axis=1) / np.linalg.norm(truth)
+        record["unique_share"] = float(np.mean(counts == 1))
+        record["found_share"] = float(np.mean(relative < 0.1))
+        records.append(record)
+    return pd.DataFrame.from_records(records)
+
+
+def triplet_spread_deg(triplet, parameters=None) -> float:
+    """Camera distance of a triplet: the largest angle (deg) between two of its centres,
+    seen from the rig's target."""
+    parameters = load_rig_parameters() if parameters is None else parameters
+    rays = rig_centres(parameters)[[v - 1 for v in triplet]] - np.asarray(parameters["target_cm"])
+    rays /= np.linalg.norm(rays, axis=1, keepdims=True)
+    return float(max(np.degrees(np.arccos(np.clip(rays[a] @ rays[b], -1, 1)))
+                     for a, b in itertools.combinations(range(3), 2)))
+
+
+def distance_study(noise=1.5, draws=100, rng=0) -> pd.DataFrame:
+    """Sec. VI-A.4 over all 84 triplets of the nine views: error against camera distance.
+
+    One row per triplet: ``spread_deg``, the median relative error of the closest solution
+    over ``draws`` Monte Carlo draws at +-``noise`` px, and the share of unique solutions.
+    """
+    truth = ground_truth()
+    views = exact_views()
+    triplets = list(itertools.combinations(range(1, 10), 3))
+    rngs = np.random.default_rng(rng).spawn(len(triplets))
+    records = []
+    for t, generator in zip(triplets, rngs):
+        inv, counts = monte_carlo(views[[v - 1 for v in t]], truth, noise, draws, generator)
+        relative = np.linalg.norm(inv - truth, axis=1) / np.linalg.norm(truth)
+        records.append({"triplet": _label(t), "spread_deg": triplet_spread_deg(t),
+                        "median_rel_error": float(np.nanmedian(relative)),
+                        "unique_share": float(np.mean(counts == 1))})
+    return pd.DataFrame.from_records(records)
+
+
+def rig_family_scan(configurations, triplets=((1, 2, 3), (4, 5, 6), (7, 8, 9)), noise=1.5,
+                    draws=100, rng=0) -> pd.DataFrame:
+    """Median absolute errors at +-``noise`` px over a family of rigs.
+
+    ``configurations``: dicts of rig parameters overriding the committed ones (e.g. radius,
+    focal length, elevation).  One row per configuration and triplet, with the mean image
+    span of the six points (px).
+    """
+    from .rig import nine_view_rig
+
+    truth = ground_truth()
+    base = load_rig_parameters()
+    records = []
+    generator = np.random.default_rng(rng)
+    for overrides in configurations:
+        parameters = {**base, **overrides}
+        views = project(nine_view_rig(parameters), paper_points())
+        span = float(np.mean(views.max(axis=1) - views.min(axis=1)))
+        for t in triplets:
+            inv, counts = monte_carlo(views[[v - 1 for v in t]], truth, noise, draws,
+                                      generator.spawn(1)[0])
+            error = np.nanmedian(np.abs(inv - truth), axis=0)
+            records.append({**overrides, "span_px": span, "triplet": _label(t),
+                            "alpha_err": error[0], "beta_err": error[1], "gamma_err": error[2],
+                            "unique_share": float(np.mean(counts == 1))})
+    return pd.DataFrame.from_records(records)
+
+
+def verdict(holds: bool, statement: str, evidence: str, condition: str | None = None) -> str:
+    """A claim's verdict line: "holds", "does not hold" or "holds only if ...", with numbers."""
+    word = "holds" if holds else ("holds only if " + condition if condition else "does not hold")
+    return f"{statement}: {word} -- {evidence}"

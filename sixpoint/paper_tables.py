@@ -1,0 +1,62 @@
+"""The paper's printed Tables I-V (transcribed in ``data/paper/``) and checks on them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .rig import DATA_DIR
+
+__all__ = ["load_paper_table", "printed_difference_check", "scaling_fit"]
+
+PAPER_DIR = DATA_DIR / "paper"
+
+
+def load_paper_table(number: int) -> pd.DataFrame:
+    """Table ``number`` (1-5) as printed in the paper."""
+    return pd.read_csv(PAPER_DIR / f"table{number}.csv", comment="#")
+
+
+def printed_difference_check(number: int) -> pd.DataFrame:
+    """Recompute each printed ``d_i`` from the printed values, against the table's mean and
+    against the printed ground truth; ``matches`` says which reference reproduces it (to the
+    printed precision, 2 significant digits), ``sign_flipped`` flags an entry that matches
+    only with the opposite sign."""
+    table = load_paper_table(number)
+    truth = load_paper_table(1).set_index("row").loc["ground truth", ["alpha", "beta", "gamma"]]
+    data = table[pd.to_numeric(table["d1"], errors="coerce").notna()]
+    mean = data[["alpha", "beta", "gamma"]].astype(float).mean()
+    records = []
+    for _, row in data.iterrows():
+        for k, name in enumerate(("alpha", "beta", "gamma"), start=1):
+            printed = float(row[f"d{k}"])
+            tolerance = 0.06 * abs(printed) + 6e-5
+            from_mean = float(row[name]) - mean[name]
+            from_truth = float(row[name]) - float(truth[name])
+            matches = [label for label, value in (("mean", from_mean), ("truth", from_truth))
+                       if abs(value - printed) <= tolerance]
+            flipped = [label for label, value in (("mean", from_mean), ("truth", from_truth))
+                       if abs(value + printed) <= tolerance]
+            records.append({"row": row.iloc[0], "d": f"d{k}", "printed": printed,
+                            "from_mean": round(from_mean, 6), "from_truth": round(from_truth, 6),
+                            "matches": ",".join(matches) or "-",
+                            "sign_flipped": bool(flipped and not matches)})
+    return pd.DataFrame.from_records(records)
+
+
+def scaling_fit(noise, deviation) -> dict:
+    """How well ``deviation(noise)`` follows one draw scaled by ``noise``.
+
+    Fits ``d = a k`` and ``d = a k + b k^2`` (through the origin, as ``k U`` scaling implies)
+    and returns the coefficients of determination and the share of sign changes along k.
+    """
+    k = np.asarray(noise, dtype=float)
+    d = np.asarray(deviation, dtype=float)
+    total = np.sum(d ** 2)
+    r2 = {}
+    for name, design in (("linear", k[:, None]), ("quadratic", np.column_stack([k, k ** 2]))):
+        coefficients, *_ = np.linalg.lstsq(design, d, rcond=None)
+        r2[name] = 1 - np.sum((d - design @ coefficients) ** 2) / total
+    signs = np.sign(d)
+    return {"r2_linear": float(r2["linear"]), "r2_quadratic": float(r2["quadratic"]),
+            "sign_changes": int(np.sum(signs[1:] != signs[:-1]))}

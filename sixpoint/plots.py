@@ -1,0 +1,86 @@
+"""Figures of the simulation study (matplotlib, Agg)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .experiments import ground_truth, paper_points  # noqa: E402
+from .rig import load_rig_parameters, rig_centres  # noqa: E402
+
+__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance"]
+
+NAMES = ("alpha", "beta", "gamma")
+
+
+def plot_rig(parameters=None):
+    """The nine camera centres, their viewing directions and the six points, in 3-D."""
+    parameters = load_rig_parameters() if parameters is None else parameters
+    centres = rig_centres(parameters)
+    target = np.asarray(parameters["target_cm"])
+    figure = plt.figure(figsize=(6, 5))
+    ax = figure.add_subplot(projection="3d")
+    points = paper_points()
+    ax.scatter(*points.T, color="k")
+    for k, p in enumerate(points, start=1):
+        ax.text(*p, f" {k}")
+    ax.scatter(*centres.T, color="tab:blue", marker="^")
+    for v, c in enumerate(centres, start=1):
+        ax.plot(*np.c_[c, c + 0.15 * (target - c)], color="tab:blue")
+        ax.text(*c, f" {v}", color="tab:blue")
+    ax.set_xlabel("x (cm)"), ax.set_ylabel("y (cm)"), ax.set_zlabel("z (cm)")
+    ax.set_title("Simulated nine-view rig and the six points")
+    return figure
+
+
+def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
+    """Error of each invariant against noise for each triplet: the paper's printed values,
+    our "paper"-protocol row, and the Monte Carlo 5-95 % band and median."""
+    truth = ground_truth()
+    figure, axes = plt.subplots(3, len(ours), figsize=(4 * len(ours), 8), sharex=True,
+                                squeeze=False)
+    for col, label in enumerate(ours):
+        for row, name in enumerate(NAMES):
+            ax = axes[row, col]
+            mc = monte_carlo[label]
+            ax.fill_between(mc["noise"], mc[f"{name}_p05"] - truth[row],
+                            mc[f"{name}_p95"] - truth[row], alpha=0.25, label="Monte Carlo 5-95 %")
+            ax.plot(mc["noise"], mc[f"{name}_p50"] - truth[row], "-", label="Monte Carlo median")
+            ax.plot(ours[label]["noise"], ours[label][name] - truth[row], "o-",
+                    label="ours, one draw scaled")
+            ax.plot(paper[label]["noise"], paper[label][name] - truth[row], "ks--",
+                    label="paper (printed)")
+            ax.axhline(0, color="grey", lw=0.5)
+            ax.set_title(f"{{{label}}}: {name} - truth")
+            if row == 2:
+                ax.set_xlabel("uniform noise +-k (px)")
+    axes[0, 0].legend(fontsize=7)
+    figure.tight_layout()
+    return figure
+
+
+def plot_unique_share(monte_carlo: dict):
+    """Share of draws with a unique real solution against noise, per triplet."""
+    figure, ax = plt.subplots(figsize=(5, 3.5))
+    for label, mc in monte_carlo.items():
+        ax.plot(mc["noise"], mc["unique_share"], "o-", label=f"{{{label}}}")
+    ax.set_xlabel("uniform noise +-k (px)")
+    ax.set_ylabel("share with one real solution")
+    ax.set_ylim(0, 1)
+    ax.legend()
+    return figure
+
+
+def plot_distance(study):
+    """Median relative error against the triplet's camera spread, all 84 triplets."""
+    figure, ax = plt.subplots(figsize=(5, 3.5))
+    sc = ax.scatter(study["spread_deg"], study["median_rel_error"], c=study["unique_share"],
+                    cmap="viridis", vmin=0, vmax=1)
+    figure.colorbar(sc, label="share unique")
+    ax.set_yscale("log")
+    ax.set_xlabel("largest angle between the triplet's cameras (deg)")
+    ax.set_ylabel("median relative error of (alpha, beta, gamma)")
+    return figure
