@@ -29,7 +29,7 @@ reproduce: $(STAMP)
 	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $(NOTEBOOKS))
 
 test: $(STAMP)
-	$(PY) -m pytest sixpoint tests
+	$(PY) -m pytest sixpoint tests README.md
 	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg
 
 benchmark: $(STAMP)

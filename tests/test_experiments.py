@@ -1,0 +1,83 @@
+import numpy as np
+import pytest
+
+from sixpoint import experiments, paper_tables
+from sixpoint.error_model import first_order_sd
+from sixpoint.rig import RIG_CAMERAS, format_rig, nine_view_rig, read_rig
+
+
+class TestRig:
+    def test_committed_matrices_are_generated(self):
+        assert RIG_CAMERAS.read_text() == format_rig(nine_view_rig())
+
+    def test_points_inside_images(self):
+        views = experiments.exact_views()
+        assert views.shape == (9, 6, 2)
+        assert views.min() > 0 and views.max() < 512
+
+    def test_intervals_shrink(self):
+        spreads = [experiments.triplet_spread_deg(t) for t in ((1, 2, 3), (4, 5, 6), (7, 8, 9))]
+        assert spreads[0] > spreads[1] > spreads[2]
+
+
+class TestTables:
+    def test_noise_free_tables_recover_truth(self):
+        table = experiments.noise_table((1, 2, 3), draw=np.zeros((9, 6, 2)))
+        np.testing.assert_allclose(table[["d1", "d2", "d3"]].to_numpy(), 0, atol=1e-9)
+
+    def test_paper_protocol_is_one_draw(self):
+        # Table I rows {1,2,3} and {4,5,6} equal the +-1.5 rows of Tables III and IV
+        one = experiments.table_one()
+        for label, triplet in (("1,2,3", (1, 2, 3)), ("4,5,6", (4, 5, 6))):
+            row = experiments.noise_table(triplet).set_index("noise").loc[1.5]
+            np.testing.assert_allclose(one.loc[label, ["alpha", "beta", "gamma"]].astype(float),
+                                       row[["alpha", "beta", "gamma"]].astype(float))
+
+    def test_table_one_layout(self):
+        table = experiments.table_one()
+        assert list(table.index[-4:]) == ["mean", "sigma", "sigma/mean", "ground truth"]
+        assert list(table.columns[:6]) == ["alpha", "d1", "beta", "d2", "gamma", "d3"]
+        np.testing.assert_allclose(table.loc["1,2,3", "d1"],
+                                   table.loc["1,2,3", "alpha"] - table.loc["mean", "alpha"])
+
+    def test_table_two_marks_one_closest_per_triplet(self):
+        table = experiments.table_two()
+        assert (table.groupby("triplet")["closest"].sum() == 1).all()
+
+    def test_monte_carlo_is_seeded(self):
+        a = experiments.monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=5)
+        b = experiments.monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=5)
+        assert a.equals(b)
+        assert 0 <= a.loc[0, "unique_share"] <= 1
+
+
+class TestPaperTables:
+    @pytest.mark.parametrize("number, rows", [(1, 11), (2, 8), (3, 6), (4, 6), (5, 6)])
+    def test_transcriptions_load(self, number, rows):
+        assert len(paper_tables.load_paper_table(number)) == rows
+
+    def test_finds_the_two_sign_errata(self):
+        flipped = []
+        for n in (1, 3, 4, 5):
+            check = paper_tables.printed_difference_check(n)
+            flipped += [(n, r) for r in check.loc[check.sign_flipped, "row"]]
+        assert flipped == [(1, "1,4,8"), (5, 5.5)]
+
+    def test_tables_3_to_5_measure_from_truth(self):
+        for n in (3, 4):
+            assert set(paper_tables.printed_difference_check(n)["matches"]) == {"truth"}
+
+    def test_scaling_fit(self):
+        k = np.array([0.5, 1.5, 2.5, 3.5])
+        assert paper_tables.scaling_fit(k, 0.01 * k - 0.001 * k ** 2)["r2_quadratic"] > 0.999999
+        noisy = paper_tables.scaling_fit(k, np.array([0.01, -0.02, 0.005, -0.01]))
+        assert noisy["sign_changes"] == 3 and noisy["r2_quadratic"] < 0.9
+
+
+def test_first_order_model_matches_monte_carlo():
+    truth = experiments.ground_truth()
+    views = experiments.exact_views()[:3]
+    predicted = first_order_sd(views, truth, 0.05)
+    inv, _ = experiments.monte_carlo(views, truth, 0.05, 200, rng=0)
+    measured = np.std(inv, axis=0, ddof=1)
+    np.testing.assert_allclose(measured, predicted, rtol=0.3)
