@@ -20,18 +20,17 @@ import pandas as pd
 
 from ._validation import DegenerateConfigurationError
 from .invariants import space_invariants
-from .rig import read_rig, rig_centres, load_rig_parameters
+from .rig import DATA_DIR, load_rig_parameters, read_rig, rig_centres
 from .simulation import project
 from .solve import solve_three_views
 
-__all__ = ["PAPER_POINTS", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
+__all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
            "solve_closest", "table_one", "table_two", "noise_table", "monte_carlo",
            "monte_carlo_table", "triplet_spread_deg", "distance_study"]
 
-#: The six points of Sec. VI-A.1 (cm).
-PAPER_POINTS = ((2.0, 0.0, 12.0), (0.0, 6.0, 0.0), (12.0, 0.0, 14.0),
-                (0.0, 6.0, 6.0), (-1.5, 19.5, 0.0), (0.0, 12.0, 12.0))
+#: The six points of Sec. VI-A.1 (cm), as printed.
+SIX_POINTS_FILE = DATA_DIR / "six_points.csv"
 TABLE_I_TRIPLETS = ((1, 2, 3), (4, 5, 6), (1, 3, 5), (5, 7, 9), (1, 4, 8), (2, 5, 8), (1, 5, 9))
 TABLE_II_TRIPLETS = ((4, 6, 7), (4, 5, 6), (5, 6, 7), (4, 5, 7))
 NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
@@ -40,8 +39,8 @@ PAPER_SEED = 1995
 
 
 def paper_points() -> np.ndarray:
-    """The six points (6, 3) of Sec. VI-A.1, in cm."""
-    return np.array(PAPER_POINTS)
+    """The six points (6, 3) of Sec. VI-A.1, in cm, from ``data/six_points.csv``."""
+    return np.loadtxt(SIX_POINTS_FILE, delimiter=",", comments="#", skiprows=2)
 
 
 def ground_truth() -> np.ndarray:

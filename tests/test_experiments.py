@@ -81,3 +81,8 @@ def test_first_order_model_matches_monte_carlo():
     inv, _ = experiments.monte_carlo(views, truth, 0.05, 200, rng=0)
     measured = np.std(inv, axis=0, ddof=1)
     np.testing.assert_allclose(measured, predicted, rtol=0.3)
+
+
+def test_six_points_file_is_the_papers():
+    from conftest import PAPER_POINTS
+    np.testing.assert_array_equal(experiments.paper_points(), PAPER_POINTS)
