@@ -74,6 +74,12 @@ def solve_closest(views, truth, method="p5"):
         return np.full(3, np.nan), 0
 
 
+def _paper_protocol_views(noise, draw=None, views=None) -> np.ndarray:
+    """The nine noisy views of the "paper" protocol: exact views + ``noise`` times one draw."""
+    exact = exact_views() if views is None else views
+    return exact + noise * (paper_noise() if draw is None else draw)
+
+
 def _label(triplet) -> str:
     return ",".join(str(v) for v in triplet)
 
@@ -85,8 +91,7 @@ def table_one(noise=1.5, draw=None, views=None, triplets=TABLE_I_TRIPLETS) -> pd
     sigma (sample, ddof=1), sigma/mean and ground truth.
     """
     truth = ground_truth()
-    noisy = (exact_views() if views is None else views) + noise * (
-        paper_noise() if draw is None else draw)
+    noisy = _paper_protocol_views(noise, draw, views)
     rows = {}
     for t in triplets:
         inv, n = solve_closest(noisy[[v - 1 for v in t]], truth)
@@ -105,8 +110,7 @@ def table_one(noise=1.5, draw=None, views=None, triplets=TABLE_I_TRIPLETS) -> pd
 def table_two(noise=1.5, draw=None, views=None, triplets=TABLE_II_TRIPLETS) -> pd.DataFrame:
     """Table II: every real solution for each triplet; ``closest`` marks the reported one."""
     truth = ground_truth()
-    noisy = (exact_views() if views is None else views) + noise * (
-        paper_noise() if draw is None else draw)
+    noisy = _paper_protocol_views(noise, draw, views)
     records = []
     for t in triplets:
         solutions = solve_three_views(noisy[[v - 1 for v in t]])
