@@ -1,61 +1,83 @@
 """Accuracy of the two solver routes on random generic noise-free problems (issue: solver core).
 
 For each route prints: the median and 99.9th percentile of the worst reprojection error over
-all returned real roots (px), the median relative error of the true invariants, and the share
-of problems where the true solution is missing (relative error above 1e-6).
+all returned real roots (px), the same for the true root alone, the median relative error of
+the true invariants, and the share of problems where the true solution is missing (relative
+error above 1e-6).  A second table explains the tail: the worst roots are spurious solutions
+whose camera centre nearly coincides with one of the six points, so that ``|P X| / (|P| |X|)``
+is small and any double-precision evaluation of ``P X`` loses digits.  Uses the batch solver,
+which is the same formulation as the scalar one (tested to agree).
 
-    python benchmarks/accuracy.py [--problems 100000] [--workers 2]
+    python benchmarks/accuracy.py [--problems 100000]
 """
 
 from __future__ import annotations
 
 import argparse
-import multiprocessing
 
 import numpy as np
 
-from sixpoint import DegenerateConfigurationError, solve_three_views, space_invariants
-from sixpoint.solve import METHODS
+from sixpoint import solve_three_views_batch, space_invariants
+from sixpoint.batch import ROUTES
 from sixpoint.simulation import random_problem
+from sixpoint.solve import canonical_points
 
 MISSING = 1e-6
 
 
-def measure(seed: int):
-    problem = random_problem(rng=seed)
-    truth = np.array(space_invariants(problem.points))
-    out = []
-    for method in sorted(METHODS):
-        try:
-            solutions = solve_three_views(problem.views, method=method)
-        except DegenerateConfigurationError:
-            out.append((np.inf, np.inf))
-            continue
-        worst = 0.0
-        best = np.inf
-        for s in solutions:
-            x = np.einsum("vij,nj->vni", s.cameras, s.points)
-            worst = max(worst, np.abs(x[..., :2] / x[..., 2:] - problem.views).max())
-            best = min(best, np.linalg.norm(s.invariants - truth) / np.linalg.norm(truth))
-        out.append((worst, best))
-    return out
+def problems(count: int):
+    generated = [random_problem(rng=seed) for seed in range(count)]
+    views = np.stack([p.views for p in generated])
+    truth = np.array([space_invariants(p.points) for p in generated])
+    return views, truth
+
+
+def measure(views, truth, method):
+    result = solve_three_views_batch(views, method=method, return_cameras=True)
+    inv = result.invariants                                                  # (N, 3, 3)
+    points = np.concatenate([inv, np.ones(inv.shape[:-1] + (1,))], axis=-1)
+    basis = canonical_points(np.zeros(4))[:5]                               # points 1-5
+    frame = np.concatenate([np.broadcast_to(basis, inv.shape[:2] + (5, 4)), points[..., None, :]],
+                           axis=-2)                                          # (N, 3, 6, 4)
+    x = np.einsum("nrvij,nrpj->nrvpi", result.cameras, frame)
+    scale = np.linalg.norm(result.cameras, axis=(-2, -1))[..., None] * np.linalg.norm(
+        frame, axis=-1)[:, :, None, :]
+    conditioning = np.min((np.linalg.norm(x, axis=-1) / scale).reshape(len(x), 3, -1), -1)
+    error = np.abs(x[..., :2] / x[..., 2:] - views[:, None]).max(axis=(2, 3, 4))  # (N, 3)
+    relative = np.linalg.norm(inv - truth[:, None], axis=-1) / np.linalg.norm(truth, axis=-1)[:, None]
+    best = np.nanargmin(np.where(np.isnan(relative), np.inf, relative), axis=1)
+    rows = np.arange(len(views))
+    worst_root = np.nanargmax(np.where(np.isnan(error), -1, error), axis=1)
+    return {"worst": np.nanmax(error, axis=1), "true": error[rows, best],
+            "relative": relative[rows, best], "conditioning": conditioning[rows, worst_root]}
+    # (padding rows are NaN throughout; nan-aware reductions skip them)
 
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--problems", type=int, default=100_000)
-    parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
-    with multiprocessing.Pool(args.workers) as pool:
-        results = np.array(pool.map(measure, range(args.problems), chunksize=500))
+    views, truth = problems(args.problems)
     print(f"{args.problems} random generic noise-free problems (seeds 0..{args.problems - 1})")
     print("| route | median worst reproj. (px) | 99.9th pct worst reproj. (px) "
-          "| median rel. error of true invariants | true solution missing |")
-    print("|---|---|---|---|---|")
-    for k, method in enumerate(sorted(METHODS)):
-        worst, best = results[:, k, 0], results[:, k, 1]
-        print(f"| {method} | {np.median(worst):.1e} | {np.percentile(worst, 99.9):.1e} "
-              f"| {np.median(best):.1e} | {100 * np.mean(best > MISSING):.3f} % |")
+          "| 99.9th pct, true root only (px) | median rel. error of true invariants "
+          "| true solution missing |")
+    print("|---|---|---|---|---|---|")
+    results = {}
+    for method in sorted(ROUTES):
+        r = results[method] = measure(views, truth, method)
+        missing = ~(r["relative"] <= MISSING)
+        print(f"| {method} | {np.median(r['worst']):.1e} | {np.percentile(r['worst'], 99.9):.1e} "
+              f"| {np.percentile(r['true'], 99.9):.1e} | {np.median(r['relative']):.1e} "
+              f"| {100 * np.mean(missing):.3f} % |")
+    print()
+    print("Tail of the default route (p5): problems whose worst root exceeds 1e-9 px, against the "
+          "projection conditioning min |P X| / (|P| |X|) of that root")
+    r = results["p5"]
+    tail = r["worst"] > 1e-9
+    print(f"| | problems | median conditioning |\n|---|---|---|\n"
+          f"| worst root > 1e-9 px | {tail.sum()} | {np.median(r['conditioning'][tail]):.1e} |\n"
+          f"| worst root <= 1e-9 px | {(~tail).sum()} | {np.median(r['conditioning'][~tail]):.1e} |")
 
 
 if __name__ == "__main__":

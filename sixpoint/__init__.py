@@ -5,6 +5,7 @@ from three uncalibrated images", IEEE PAMI 17(1):34-46, 1995.
 """
 
 from ._validation import DegenerateConfigurationError
+from .batch import BatchSolutions, solve_three_views_batch
 from .collineations import plane_collineation, space_collineation
 from .epipolar import epipole, fundamental_matrix
 from .five_views import solve_five_views
@@ -16,6 +17,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "DegenerateConfigurationError",
+    "BatchSolutions",
     "Solution",
     "epipole",
     "fundamental_matrix",
@@ -25,6 +27,7 @@ __all__ = [
     "relation_residual",
     "solve_five_views",
     "solve_three_views",
+    "solve_three_views_batch",
     "space_collineation",
     "space_invariants",
 ]

@@ -32,7 +32,7 @@ class DegenerateConfigurationError(ValueError):
     """
 
 
-def _as_real_array(value, name: str) -> np.ndarray:
+def _as_real_array(value, name: str, allow_nonfinite: bool = False) -> np.ndarray:
     try:
         array = np.asarray(value)
     except Exception as exc:  # ragged lists and the like
@@ -44,7 +44,7 @@ def _as_real_array(value, name: str) -> np.ndarray:
             f"`{name}` must hold real numbers, got dtype {array.dtype}"
         )
     array = array.astype(float)
-    if not np.all(np.isfinite(array)):
+    if not allow_nonfinite and not np.all(np.isfinite(array)):
         raise ValueError(f"`{name}` contains NaN or infinity")
     return array
 

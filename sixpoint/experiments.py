@@ -22,11 +22,12 @@ from ._validation import DegenerateConfigurationError
 from .invariants import space_invariants
 from .rig import DATA_DIR, load_rig_parameters, read_rig, rig_centres
 from .simulation import project
+from .batch import solve_three_views_batch
 from .solve import solve_three_views
 
 __all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
-           "solve_closest", "table_one", "table_two", "noise_table", "monte_carlo",
+           "solve_closest", "closest_in_batch", "table_one", "table_two", "noise_table", "monte_carlo",
            "monte_carlo_table", "triplet_spread_deg", "distance_study"]
 
 #: The six points of Sec. VI-A.1 (cm), as printed.
@@ -139,16 +140,25 @@ def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataF
     return pd.DataFrame.from_records(records)
 
 
+def closest_in_batch(result, truth):
+    """Closest real invariants (N, 3) and counts (N,) from a :class:`BatchSolutions`."""
+    distance = np.linalg.norm(result.invariants - np.asarray(truth), axis=-1)   # (N, 3)
+    distance = np.where(np.isnan(distance), np.inf, distance)
+    best = np.argmin(distance, axis=-1)
+    closest = result.invariants[np.arange(len(best)), best]
+    return np.where((result.counts > 0)[:, None], closest, np.nan), result.counts
+
+
 def monte_carlo(views, truth, noise, draws, rng, method="p5"):
-    """Closest invariants (draws, 3) and real-solution counts (draws,) under +-``noise`` px."""
+    """Closest invariants (draws, 3) and real-solution counts (draws,) under +-``noise`` px.
+
+    All draws are solved at once by :func:`sixpoint.solve_three_views_batch`; degenerate
+    draws give NaN and count 0.
+    """
     rng = np.random.default_rng(rng)
     views = np.asarray(views, dtype=float)
-    invariants = np.empty((draws, 3))
-    counts = np.empty(draws, dtype=int)
-    for d in range(draws):
-        invariants[d], counts[d] = solve_closest(
-            views + rng.uniform(-noise, noise, views.shape), truth, method)
-    return invariants, counts
+    noisy = views + rng.uniform(-noise, noise, (draws,) + views.shape)
+    return closest_in_batch(solve_three_views_batch(noisy, method=method), truth)
 
 
 def monte_carlo_table(triplet, levels=NOISE_LEVELS, draws=1000, rng=0) -> pd.DataFrame:

@@ -16,7 +16,8 @@ import numpy as np
 
 from ._validation import as_point_stack
 from .invariants import point_from_relative_invariants
-from .polish import polish_point
+from .batch import cameras_from_points, canonical_views
+from .polish import polish_points
 from .routes.p5_pencil import QUADRICS, complement_of_ones
 from .solve import Solution, canonical_points, view_invariants
 
@@ -75,13 +76,11 @@ def solve_five_views(views) -> Solution:
     from .cameras import camera_scale, canonical_camera, pixel_camera
 
     stack = as_point_stack(views, "views", (2, 3), count=6, min_views=5)
-    collineations, p5, p6, invariants = view_invariants(stack)
+    _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
     point = point_from_relative_invariants(linear_relative_invariants(invariants)).real
-    point = polish_point(point, invariants)
+    point = polish_points(point[None], invariants)[0]
     point = point * np.sign(point[np.argmax(np.abs(point))])
-    cameras = np.array([
-        pixel_camera(canonical_camera(camera_scale(point, p5[j], p6[j]), p5[j]), collineations[j])
-        for j in range(len(stack))
-    ])
+    p5, p6, inverse, _ = canonical_views(stack)
+    cameras = cameras_from_points(point[None], p5, p6, inverse)[0]
     return Solution(point[:3] / point[3], point, cameras, canonical_points(point), True,
                     "linear")

@@ -286,29 +286,37 @@ def relation_residual(space_inv, image_inv):
     return float(residual) if np.ndim(residual) == 0 else residual
 
 
+_PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
+
+
 def point_from_relative_invariants(relative) -> np.ndarray:
     """The point ``(X, Y, Z, T)`` whose products ``XY, XZ, XT, YZ, YT, ZT`` are ``relative``.
 
-    Inverse of :func:`space_relative_invariants` up to scale, for real or complex (6,) input.
-    The products fill the off-diagonal of the rank-one matrix ``P P^T``; each diagonal entry
-    ``P_k^2`` follows from the best-conditioned of its three expressions ``P_k P_a P_k P_b /
-    (P_a P_b)``, and the column ``k`` with the largest ``|P_k|`` gives ``P`` itself.
+    Inverse of :func:`space_relative_invariants` up to scale, for real or complex (..., 6)
+    input.  The products fill the off-diagonal of the rank-one matrix ``P P^T``; each diagonal
+    entry ``P_k^2`` follows from the best-conditioned of its three expressions
+    ``(P_k P_a)(P_k P_b) / (P_a P_b)``, and the column ``k`` with the largest ``|P_k|`` gives
+    ``P`` itself.
 
     Returns
     -------
-    point : ndarray, shape (4,)
+    point : ndarray, shape (..., 4)
         Unit-norm, complex when ``relative`` is.
     """
     relative = np.asarray(relative)
-    outer = np.zeros((4, 4), dtype=relative.dtype)
-    pairs = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
-    for value, (p, q) in zip(relative, pairs):
-        outer[p, q] = outer[q, p] = value
+    outer = np.zeros(relative.shape[:-1] + (4, 4), dtype=relative.dtype)
+    for m, (p, q) in enumerate(_PAIRS):
+        outer[..., p, q] = outer[..., q, p] = relative[..., m]
     for k in range(4):
         others = [m for m in range(4) if m != k]
-        a, b = max(((a, b) for a in others for b in others if a < b),
-                   key=lambda ab: abs(outer[ab[0], ab[1]]))
-        outer[k, k] = outer[k, a] * outer[k, b] / outer[a, b]
-    k = int(np.argmax(np.abs(np.diagonal(outer))))
-    point = outer[:, k]
-    return point / np.linalg.norm(point)
+        pairs = [(a, b) for a in others for b in others if a < b]
+        denominators = np.stack([outer[..., a, b] for a, b in pairs], axis=-1)
+        numerators = np.stack([outer[..., k, a] * outer[..., k, b] for a, b in pairs], axis=-1)
+        best = np.argmax(np.abs(denominators), axis=-1)[..., None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            outer[..., k, k] = (np.take_along_axis(numerators, best, -1)
+                                / np.take_along_axis(denominators, best, -1))[..., 0]
+    diagonal = np.abs(np.diagonal(outer, axis1=-2, axis2=-1))
+    k = np.argmax(np.where(np.isfinite(diagonal), diagonal, -1), axis=-1)
+    point = np.take_along_axis(outer, k[..., None, None], -1)[..., 0]
+    return point / np.linalg.norm(point, axis=-1, keepdims=True)

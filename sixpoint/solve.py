@@ -7,21 +7,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
-from .cameras import camera_scale, canonical_camera, pixel_camera
+from .batch import DEFAULT_METHOD, REAL_TOLERANCE, ROUTES, cameras_from_points, solve_kernel
 from .invariants import _normalized, canonical_view, invariants_from_coordinates
-from .polish import polish_point
-from .routes.p5_pencil import solve_p5_pencil
-from .routes.quan_cubic import solve_quan_cubic
 
-__all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "solve_three_views", "view_invariants",
-           "canonical_points"]
+__all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
+           "view_invariants", "canonical_points"]
 
-#: The solver routes: the paper's cubic (Sec. IV-B/C) and the P^5 pencil (Sec. IV-E).
-METHODS = {"cubic": solve_quan_cubic, "p5": solve_p5_pencil}
-#: The default route, the more accurate on ``benchmarks/accuracy.py`` (see README).
-DEFAULT_METHOD = "p5"
-#: A root counts as real when its imaginary part is below this, relative to its modulus.
-REAL_TOLERANCE = 1e-8
+#: The solver routes, by name (see :mod:`sixpoint.batch`).
+METHODS = ROUTES
 
 
 @dataclass(frozen=True)
@@ -138,25 +131,29 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     if method not in METHODS:
         raise ValueError(f"`method` must be one of {sorted(METHODS)}, got {method!r}")
     stack = as_point_stack(views, "views", (2, 3), count=6, views=3)
-    collineations, p5, p6, invariants = view_invariants(stack)
+    _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
     _check_independent(invariants, "views")
-    roots = METHODS[method](invariants)
+    result = solve_kernel(stack[None], method)
+    if result["degenerate"][0]:
+        raise DegenerateConfigurationError("`views`: the cubic of the problem is degenerate")
+    points = result["points"][0]
+    keep = [r for r in range(3) if result["is_real"][0, r] or include_complex]
+    chosen = np.array([points[r].real if result["is_real"][0, r] else points[r] for r in keep])
+    chosen = chosen.reshape(-1, 4)
+    if chosen.size:
+        cameras = cameras_from_points(chosen[None], result["p5"], result["p6"],
+                                      result["inverse"])[0]
     solutions = []
-    for root in roots:
-        is_real = bool(np.all(np.abs(root.imag) <= REAL_TOLERANCE * np.abs(root).max()))
-        if not is_real and not include_complex:
-            continue
-        point = polish_point(root.real if is_real else root, invariants)
+    for n, r in enumerate(keep):
+        is_real = bool(result["is_real"][0, r])
+        point = chosen[n]
+        camera = cameras[n]
         if is_real:
-            point = point * np.sign(point[np.argmax(np.abs(point))])
-        cameras = np.array([
-            pixel_camera(canonical_camera(camera_scale(point, p5[j], p6[j]), p5[j]),
-                         collineations[j])
-            for j in range(3)
-        ])
+            sign = np.sign(point[np.argmax(np.abs(point))])
+            point, camera = point * sign, camera * sign
         with np.errstate(divide="ignore", invalid="ignore"):
             invariants_of_root = point[:3] / point[3]
-        solutions.append(Solution(invariants_of_root, point, cameras, canonical_points(point),
+        solutions.append(Solution(invariants_of_root, point, camera, canonical_points(point),
                                   is_real, method))
     solutions.sort(key=lambda s: (not s.is_real, float(np.real(s.invariants[0]))))
     return solutions

@@ -1,14 +1,18 @@
-"""Roots of a binary cubic ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3``, as homogeneous pairs.
+"""Roots of binary cubics ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3``, vectorised.
 
-Both solver routes end in such a cubic.  Following Sec. IV-B of the paper, the root is sought
+Both solver routes end in such a cubic.  Following Sec. IV-B of the paper, each root is sought
 in ``x/t`` or in its reciprocal ``t/x``, whichever Cauchy's bound says has the smaller moduli.
 The paper prints the bounds as ``(1 + max(|a2|,|a4|)/|a1|)^-1 < |x/t| < 1 + max(|a1|,|a3|)/|a4|``
 -- an erratum: Cauchy's theorem for ``a1 z^3 + a2 z^2 + a3 z + a4`` gives
 
     |a4| / (|a4| + max(|a1|, |a2|, |a3|))  <  |z|  <  1 + max(|a2|, |a3|, |a4|) / |a1|,
 
-and the printed upper bound fails, e.g., for the roots 100, 1, 1 (it gives 3.01).  The roots
-themselves come from :func:`numpy.roots` (eigenvalues of the companion matrix).
+and the printed upper bound fails, e.g., for the roots 100, 1, 1 (it gives 3.01).
+
+The roots come in closed form (Cardano, in complex arithmetic, the cube root chosen for
+stability), then two Newton steps on the cubic; for the batch solver this replaces the
+companion-matrix eigenvalues of :func:`numpy.roots`, which cost several microseconds per
+problem.
 """
 
 from __future__ import annotations
@@ -16,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["cauchy_bounds", "homogeneous_cubic_roots"]
+
+_OMEGA = np.exp(2j * np.pi / 3) ** np.arange(3)  # cube roots of unity
 
 
 def cauchy_bounds(coefficients) -> tuple[float, float]:
@@ -42,39 +48,57 @@ def cauchy_bounds(coefficients) -> tuple[float, float]:
     return float(lower), float(upper)
 
 
-def homogeneous_cubic_roots(coefficients) -> np.ndarray:
-    """Roots ``(x, t)`` of a binary cubic, each scaled so that ``max(|x|, |t|) = 1``.
+def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
+    """The three roots ``(x, t)`` of binary cubics, each scaled to ``max(|x|, |t|) = 1``.
 
     Parameters
     ----------
-    coefficients : array_like, shape (4,)
-        ``a1 .. a4`` of ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3``.
+    coefficients : array_like, shape (..., 4)
+        ``a1 .. a4`` of ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3`` (real).
 
     Returns
     -------
-    roots : ndarray of complex, shape (r, 2)
-        ``r <= 3`` roots; fewer when the cubic degenerates (all coefficients zero gives none).
+    roots : ndarray of complex, shape (..., 3, 2)
+        The roots, with multiplicity.
+    valid : ndarray of bool, shape (...)
+        False where ``a1 = a4 = 0`` (roots at 0 and infinity both; the cubic is degenerate for
+        the solvers) or a coefficient is not finite.
 
     Examples
     --------
-    >>> roots = homogeneous_cubic_roots(np.poly([2.0, -1.0, 0.5]))
-    >>> np.sort((roots[:, 0] / roots[:, 1]).real).round(12) + 0.0
-    array([-1. ,  0.5,  2. ])
+    >>> roots, valid = homogeneous_cubic_roots(np.poly([2.0, -1.0, 0.5]))
+    >>> np.sort((roots[:, 0] / roots[:, 1]).real).round(12) + 0.0, bool(valid)
+    (array([-1. ,  0.5,  2. ]), True)
     """
-    a = np.asarray(coefficients, dtype=complex if np.iscomplexobj(coefficients) else float)
+    a = np.asarray(coefficients, dtype=float)
     magnitude = np.abs(a)
-    if magnitude.max() == 0:
-        return np.empty((0, 2), dtype=complex)
-    # Cauchy's upper bounds on |x/t| and on |t/x|; solve in the variable with smaller moduli
-    bound_x = np.inf if magnitude[0] == 0 else 1 + magnitude[1:].max() / magnitude[0]
-    bound_t = np.inf if magnitude[3] == 0 else 1 + magnitude[:3].max() / magnitude[3]
-    if bound_x <= bound_t:
-        z = np.roots(a)
-        pairs = np.column_stack([z, np.ones_like(z)])
-    else:
-        z = np.roots(a[::-1])
-        pairs = np.column_stack([np.ones_like(z), z])
-    pairs = pairs.astype(complex)
-    if len(pairs):
-        pairs /= np.max(np.abs(pairs), axis=1, keepdims=True)
-    return pairs
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound_x = 1 + magnitude[..., 1:].max(axis=-1) / magnitude[..., 0]
+        bound_t = 1 + magnitude[..., :3].max(axis=-1) / magnitude[..., 3]
+    flip = bound_t < bound_x                                  # solve in t/x instead of x/t
+    ordered = np.where(flip[..., None], a[..., ::-1], a)
+    valid = np.isfinite(a).all(axis=-1) & (ordered[..., 0] != 0)
+    lead = np.where(valid, ordered[..., 0], 1.0)
+    b, c, d = (ordered[..., k] / lead for k in (1, 2, 3))     # z^3 + b z^2 + c z + d
+    p = c - b * b / 3
+    q = 2 * b ** 3 / 27 - b * c / 3 + d
+    root = np.sqrt(np.asarray(q * q / 4 + p ** 3 / 27, dtype=complex))
+    w = np.where(np.abs(-q / 2 + root) >= np.abs(-q / 2 - root), -q / 2 + root, -q / 2 - root)
+    u = w ** (1 / 3)
+    u = u[..., None] * _OMEGA                                 # (..., 3) cube roots
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(u != 0, u - p[..., None] / (3 * u), 0)
+    z = t - b[..., None] / 3
+    bb, cc, dd = b[..., None], c[..., None], d[..., None]
+    for _ in range(2):                                        # Newton on the monic cubic
+        value = ((z + bb) * z + cc) * z + dd
+        slope = (3 * z + 2 * bb) * z + cc
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(slope != 0, value / slope, 0)
+        z = z - step
+    ones = np.ones_like(z)
+    pairs = np.where(flip[..., None, None], np.stack([ones, z], axis=-1),
+                     np.stack([z, ones], axis=-1))
+    pairs = pairs / np.max(np.abs(pairs), axis=-1, keepdims=True)
+    pairs = np.where(valid[..., None, None], pairs, np.nan)
+    return pairs, valid

@@ -22,9 +22,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..invariants import point_from_relative_invariants
-from .homogeneous_cubic import homogeneous_cubic_roots
 
-__all__ = ["QUADRICS", "complement_of_ones", "pencil_cubic", "solve_p5_pencil"]
+__all__ = ["QUADRICS", "complement_of_ones", "pencil_cubic", "pencil_points", "route"]
 
 # Q1 = I1 I6 - I2 I5 and Q2 = I1 I6 - I3 I4 as symmetric 6 x 6 matrices (Q(I) = I^T S I)
 QUADRICS = np.zeros((2, 6, 6))
@@ -42,42 +41,83 @@ def complement_of_ones() -> np.ndarray:
 _COMPLEMENT = complement_of_ones()
 
 
-def pencil_cubic(invariants: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The binary cubic in ``(m1 : m2)`` and the basis ``(n1, n2)``.
+def _quadric_forms(u, v):
+    """The polar forms ``(B_1(u, v), B_2(u, v))`` of Q1 = I1 I6 - I2 I5, Q2 = I1 I6 - I3 I4."""
+    common = u[..., 0] * v[..., 5] + u[..., 5] * v[..., 0]
+    return (0.5 * (common - u[..., 1] * v[..., 4] - u[..., 4] * v[..., 1]),
+            0.5 * (common - u[..., 2] * v[..., 3] - u[..., 3] * v[..., 2]))
 
-    ``invariants`` : (3, 6) -> coefficients (4,) of ``m1^3, m1^2 m2, m1 m2^2, m2^3`` and the
-    directions (6, 2).
+
+def _polar_with_ones(v):
+    """``(B_1(1, v), B_2(1, v))``."""
+    return (0.5 * (v[..., 0] + v[..., 5] - v[..., 1] - v[..., 4]),
+            0.5 * (v[..., 0] + v[..., 5] - v[..., 2] - v[..., 3]))
+
+
+def _apply_reflector(v, block):
+    """``(I - 2 v v^T) block`` for reflectors (..., m) and blocks (..., m, c)."""
+    return block - 2 * v[..., :, None] * np.sum(v[..., :, None] * block, axis=-2)[..., None, :]
+
+
+def _null_space_3x5(rows: np.ndarray) -> np.ndarray:
+    """Orthonormal null spaces (..., 5, 2) of (..., 3, 5) matrices, by Householder QR of the
+    transpose (vectorised; the last two columns of Q)."""
+    a = np.swapaxes(rows, -1, -2).copy()                 # (..., 5, 3)
+    reflectors = []
+    for k in range(3):
+        x = a[..., k:, k]
+        norm = np.linalg.norm(x, axis=-1)
+        alpha = -np.where(x[..., 0] >= 0, 1.0, -1.0) * norm
+        v = x.copy()
+        v[..., 0] -= alpha
+        length = np.linalg.norm(v, axis=-1, keepdims=True)
+        v = np.divide(v, length, out=np.zeros_like(v), where=length > 0)
+        a[..., k:, k:] = _apply_reflector(v, a[..., k:, k:])
+        reflectors.append(v)
+    basis = np.zeros(rows.shape[:-2] + (5, 2))
+    basis[..., 3, 0] = basis[..., 4, 1] = 1.0
+    for k in (2, 1, 0):
+        basis[..., k:, :] = _apply_reflector(reflectors[k], basis[..., k:, :])
+    return basis
+
+
+def pencil_cubic(invariants: np.ndarray):
+    """The binary cubic in ``(m1 : m2)`` and the pencil directions.
+
+    ``invariants`` : (..., 3, 6) -> coefficients (..., 4) of ``m1^3, m1^2 m2, m1 m2^2, m2^3``
+    and the directions ``n1, n2`` as (..., 2, 6).
     """
-    reduced = invariants @ _COMPLEMENT                  # (3, 5): rows i^(j) restricted to 1-perp
-    _, _, vt = np.linalg.svd(reduced)
-    directions = _COMPLEMENT @ vt[3:].T                 # (6, 2): n1, n2
-    forms = directions.T @ QUADRICS @ directions        # (2, 2, 2): Q_k(q) as forms in m
-    polar = np.ones(6) @ QUADRICS @ directions          # (2, 2):    B_k(1, q) as forms in m
-    cubic = np.zeros(4)
+    shape = invariants.shape[:-2]
+    reduced = (invariants.reshape(-1, 6) @ _COMPLEMENT).reshape(shape + (3, 5))
+    null = _null_space_3x5(reduced)                                       # (..., 5, 2)
+    directions = (np.swapaxes(null, -1, -2).reshape(-1, 5) @ _COMPLEMENT.T).reshape(
+        shape + (2, 6))
+    n1, n2 = directions[..., 0, :], directions[..., 1, :]
+    g11, g12, g22 = _quadric_forms(n1, n1), _quadric_forms(n1, n2), _quadric_forms(n2, n2)
+    l1, l2 = _polar_with_ones(n1), _polar_with_ones(n2)
+    cubic = 0.0
     for k, sign in ((0, 1.0), (1, -1.0)):
-        g, l = forms[k], polar[1 - k]
-        # (g11 m1^2 + 2 g12 m1 m2 + g22 m2^2)(l1 m1 + l2 m2)
-        cubic += sign * np.array([
-            g[0, 0] * l[0],
-            g[0, 0] * l[1] + 2 * g[0, 1] * l[0],
-            2 * g[0, 1] * l[1] + g[1, 1] * l[0],
-            g[1, 1] * l[1],
-        ])
+        # Q_k(q) B_other(1, q): (g11 m1^2 + 2 g12 m1 m2 + g22 m2^2)(l1 m1 + l2 m2)
+        a11, a12, a22 = g11[k], g12[k], g22[k]
+        b1, b2 = l1[1 - k], l2[1 - k]
+        cubic = cubic + sign * np.stack([a11 * b1, a11 * b2 + 2 * a12 * b1,
+                                         2 * a12 * b2 + a22 * b1, a22 * b2], axis=-1)
     return cubic, directions
 
 
-def solve_p5_pencil(invariants: np.ndarray) -> np.ndarray:
-    """All solutions ``(X, Y, Z, T)`` (complex, up to three) by the P^5 route.
+def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """Points ``(X, Y, Z, T)`` (..., 3, 4) for the cubic's roots (..., 3, 2)."""
+    q = roots[..., :, 0, None] * directions[..., None, 0, :] \
+        + roots[..., :, 1, None] * directions[..., None, 1, :]           # (..., 3, 6)
+    quadric = np.stack(_quadric_forms(q, q), axis=-1)                     # Q_k(q)
+    polar = np.stack(_polar_with_ones(q), axis=-1)                        # B_k(1, q)
+    k = np.argmax(np.abs(polar), axis=-1)[..., None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = -np.take_along_axis(quadric, k, -1) / (2 * np.take_along_axis(polar, k, -1))
+    return point_from_relative_invariants(a + q)
 
-    ``invariants`` : (3, 6) relative invariants of the three images -> (r, 4) complex points.
-    """
+
+def route(invariants: np.ndarray):
+    """``(cubic coefficients (..., 4), back-substitution)`` of this route for (..., 3, 6)."""
     cubic, directions = pencil_cubic(invariants)
-    points = []
-    for m in homogeneous_cubic_roots(cubic):
-        q = directions @ m
-        quadric = np.einsum("i,kij,j->k", q, QUADRICS, q)          # Q_k(q)
-        polar = np.einsum("i,kij,j->k", np.ones(6), QUADRICS, q)   # B_k(1, q)
-        k = int(np.argmax(np.abs(polar)))
-        a = -quadric[k] / (2 * polar[k])
-        points.append(point_from_relative_invariants(a + q))
-    return np.array(points, dtype=complex).reshape(-1, 4)
+    return cubic, lambda roots: pencil_points(roots, directions)

@@ -24,10 +24,8 @@ from __future__ import annotations
 import numpy as np
 
 from .cubic_coefficients import cubic_coefficients
-from .homogeneous_cubic import homogeneous_cubic_roots
 
-__all__ = ["resultant_coefficients", "h_coefficients", "parasite_coefficients",
-           "solve_quan_cubic"]
+__all__ = ["resultant_coefficients", "h_coefficients", "parasite_coefficients", "route"]
 
 
 def resultant_coefficients(ia, ib) -> np.ndarray:
@@ -73,26 +71,34 @@ def parasite_coefficients(i) -> np.ndarray:
 
 
 def _homogeneous(coefficients, x, t):
-    degree = len(coefficients) - 1
-    return sum(c * x ** (degree - k) * t ** k for k, c in enumerate(coefficients))
+    degree = coefficients.shape[-1] - 1
+    return sum(coefficients[..., k, None] * x ** (degree - k) * t ** k
+               for k in range(degree + 1))
 
 
-def solve_quan_cubic(invariants: np.ndarray) -> np.ndarray:
-    """All solutions ``(X, Y, Z, T)`` (complex, up to three) by the paper's route.
+def route(invariants: np.ndarray):
+    """``(cubic coefficients (..., 4), back-substitution)`` of the paper's route.
 
-    ``invariants`` : (3, 6) relative invariants of the three images -> (r, 4) complex points.
+    ``invariants`` : (..., 3, 6).  The back-substitution maps roots ``(X, T)`` (..., 3, 2) to
+    points ``(X, Y, Z, T)`` (..., 3, 4) by (10) and (4)-(6).
     """
-    i_1, i_2, i_3 = invariants
-    a = cubic_coefficients(i_1[:5], i_2[:5], i_3[:5])
+    i_1, i_2, i_3 = (invariants[..., j, :] for j in range(3))
+    a = cubic_coefficients(i_1[..., :5], i_2[..., :5], i_3[..., :5])
     c, d = h_coefficients(resultant_coefficients(i_1, i_2), resultant_coefficients(i_2, i_3))
-    points = []
-    for x, t in homogeneous_cubic_roots(a):
-        # (10): c(X, T) Y + X T d(X, T) = 0
-        y = -x * t * _homogeneous(d, x, t) / _homogeneous(c, x, t)
-        # (4)-(6): Z (i2 X + i4 Y + i6 T) = -(i1 XY + i3 XT + i5 YT), best-conditioned image
-        denominators = invariants[:, 1] * x + invariants[:, 3] * y + invariants[:, 5] * t
-        j = int(np.argmax(np.abs(denominators)))
-        i = invariants[j]
-        z = -(i[0] * x * y + i[2] * x * t + i[4] * y * t) / denominators[j]
-        points.append(np.array([x, y, z, t]))
-    return np.array(points, dtype=complex).reshape(-1, 4)
+
+    def points(roots):
+        x, t = roots[..., 0], roots[..., 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # (10): c(X, T) Y + X T d(X, T) = 0
+            y = -x * t * _homogeneous(d, x, t) / _homogeneous(c, x, t)
+            # (4)-(6): Z (i2 X + i4 Y + i6 T) = -(i1 XY + i3 XT + i5 YT), largest denominator
+            i = invariants[..., None, :, :]                                  # (..., 1, 3, 6)
+            xs, ys, ts = x[..., None], y[..., None], t[..., None]
+            denominators = i[..., 1] * xs + i[..., 3] * ys + i[..., 5] * ts    # (..., 3, 3)
+            numerators = i[..., 0] * xs * ys + i[..., 2] * xs * ts + i[..., 4] * ys * ts
+            j = np.argmax(np.abs(denominators), axis=-1)[..., None]
+            z = -(np.take_along_axis(numerators, j, -1) / np.take_along_axis(denominators, j, -1))[..., 0]
+        point = np.stack([x, y, z, t], axis=-1)
+        return point / np.linalg.norm(point, axis=-1, keepdims=True)
+
+    return a, points

@@ -1,0 +1,89 @@
+"""Speed of the six-point solver against a peer measured in the same run (issue: speed).
+
+One core (thread counts pinned to 1 before numpy loads).  Prints microseconds per solve for
+the scalar call and for the batch solver at N = 10^3 .. 10^6, the peer -- OpenCV's
+``findFundamentalMat(..., cv2.FM_7POINT)`` per call on seven points, the two-view minimal
+solver -- and the ratios, plus the peak memory per problem of the batch (tracemalloc).
+
+    python benchmarks/speed.py [--max-n 1000000] [--repeat 3]
+"""
+
+import os
+
+for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS"):
+    os.environ[_name] = "1"
+
+import argparse  # noqa: E402
+import time  # noqa: E402
+import tracemalloc  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from sixpoint import solve_three_views, solve_three_views_batch  # noqa: E402
+from sixpoint.simulation import random_problem  # noqa: E402
+
+
+def best_time(function, repeat):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def generic_views(count, rng=0):
+    """``count`` problems: a pool of generic problems, tiled, with a little noise each."""
+    rng = np.random.default_rng(rng)
+    pool = np.stack([random_problem(rng=s).views for s in range(1000)])
+    views = pool[np.arange(count) % len(pool)]
+    return views + rng.uniform(-0.5, 0.5, views.shape)
+
+
+def peer_microseconds(repeat, calls=2000):
+    import cv2
+    problems = [random_problem(rng=s, n_points=7, n_views=2) for s in range(calls)]
+    pairs = [(p.views[0].astype(np.float64), p.views[1].astype(np.float64)) for p in problems]
+    run = lambda: [cv2.findFundamentalMat(a, b, cv2.FM_7POINT) for a, b in pairs]
+    run()
+    return best_time(run, repeat) / calls * 1e6, cv2.__version__
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--max-n", type=int, default=10 ** 6)
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args(argv)
+    try:
+        from threadpoolctl import threadpool_info
+        threads = {i["internal_api"]: i["num_threads"] for i in threadpool_info()}
+    except ImportError:
+        threads = "threadpoolctl not installed; thread variables set to 1"
+    print(f"threads: {threads}")
+    peer, cv_version = peer_microseconds(args.repeat)
+    scalar_views = generic_views(300)
+    solve_three_views(scalar_views[0])
+    scalar = best_time(lambda: [solve_three_views(v) for v in scalar_views], args.repeat)
+    scalar = scalar / len(scalar_views) * 1e6
+    print(f"peer: OpenCV {cv_version} findFundamentalMat(FM_7POINT), 7 points, per call")
+    print("| solver | N | us per solve | peer / this | peak memory per problem (B) |")
+    print("|---|---|---|---|---|")
+    print(f"| OpenCV FM_7POINT (peer) | 1 | {peer:.2f} | 1.00 | - |")
+    print(f"| solve_three_views (scalar) | 1 | {scalar:.1f} | {peer / scalar:.3f} | - |")
+    n = 1000
+    while n <= args.max_n:
+        views = generic_views(n)
+        solve_three_views_batch(views[:10])
+        elapsed = best_time(lambda: solve_three_views_batch(views), 1 if n >= 10 ** 5 else args.repeat)
+        tracemalloc.start()
+        solve_three_views_batch(views)
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        per_solve = elapsed / n * 1e6
+        print(f"| solve_three_views_batch | {n} | {per_solve:.3f} | {peer / per_solve:.2f} "
+              f"| {peak / n:.0f} |")
+        n *= 10
+
+
+if __name__ == "__main__":
+    main()

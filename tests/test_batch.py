@@ -1,0 +1,77 @@
+import numpy as np
+import pytest
+
+from sixpoint import solve_three_views, solve_three_views_batch
+from sixpoint.batch import ROUTES
+from sixpoint.simulation import random_problem
+
+
+def batch_of(seeds, noise=0.0):
+    rng = np.random.default_rng(0)
+    views = np.stack([random_problem(rng=s).views for s in seeds])
+    return views + rng.uniform(-noise, noise, views.shape)
+
+
+@pytest.mark.parametrize("method", sorted(ROUTES))
+class TestSolveThreeViewsBatch:
+    def test_shapes(self, method):
+        result = solve_three_views_batch(batch_of(range(5)), method=method, return_cameras=True)
+        assert result.invariants.shape == (5, 3, 3)
+        assert result.counts.shape == result.degenerate.shape == (5,)
+        assert result.cameras.shape == (5, 3, 3, 3, 4)
+
+    @pytest.mark.parametrize("noise", [0.0, 1.0])
+    def test_same_as_scalar(self, method, noise):
+        views = batch_of(range(100), noise)
+        result = solve_three_views_batch(views, method=method, return_cameras=True)
+        for n, v in enumerate(views):
+            scalar = solve_three_views(v, method=method)
+            assert result.counts[n] == len(scalar)
+            for k, s in enumerate(scalar):
+                np.testing.assert_allclose(result.invariants[n, k], s.invariants, rtol=1e-9,
+                                           atol=1e-12)
+                c, d = result.cameras[n, k], s.cameras
+                assert min(np.abs(c - d).max(), np.abs(c + d).max()) < 1e-9
+            assert np.all(np.isnan(result.invariants[n, len(scalar):]))
+
+    def test_degenerate_flagged_not_raised(self, method):
+        views = batch_of(range(6))
+        views[1, 0, 1] = views[1, 0, 0]                       # coincident points
+        views[2, 1, 2] = 0.5 * (views[2, 1, 0] + views[2, 1, 1])   # collinear basis
+        views[3, 2, 4] = np.nan                               # NaN
+        views[4, 1] = views[4, 0]                             # two identical views
+        result = solve_three_views_batch(views, method=method)
+        assert result.degenerate.tolist() == [False, True, True, True, True, False]
+        assert result.counts[[1, 2, 3, 4]].tolist() == [0, 0, 0, 0]
+        assert np.all(np.isnan(result.invariants[[1, 2, 3, 4]]))
+        assert result.counts[0] >= 1 and result.counts[5] >= 1
+
+
+def test_empty_batch():
+    result = solve_three_views_batch(np.empty((0, 3, 6, 2)))
+    assert result.invariants.shape == (0, 3, 3) and result.counts.shape == (0,)
+
+
+@pytest.mark.parametrize("views, error, match", [
+    (np.ones((2, 3, 6)), ValueError, r"shape \(N, 3, 6, 2\)"),
+    (np.ones((2, 2, 6, 2)), ValueError, r"shape \(N, 3, 6, 2\)"),
+    (np.full((2, 3, 6, 2), "a"), TypeError, "real numbers"),
+])
+def test_bad_input(views, error, match):
+    with pytest.raises(error, match=match):
+        solve_three_views_batch(views)
+
+
+def test_unknown_method():
+    with pytest.raises(ValueError, match="`method`"):
+        solve_three_views_batch(batch_of([0]), method="maple")
+
+
+def test_chunks_do_not_change_results(monkeypatch):
+    import sixpoint.batch as batch
+    views = batch_of(range(20), 0.5)
+    whole = solve_three_views_batch(views)
+    monkeypatch.setattr(batch, "_CHUNK", 7)
+    chunked = solve_three_views_batch(views)
+    np.testing.assert_array_equal(whole.counts, chunked.counts)
+    np.testing.assert_allclose(whole.invariants, chunked.invariants, equal_nan=True)
