@@ -26,11 +26,19 @@ $(STAMP): environment.txt pyproject.toml
 
 reproduce: $(STAMP)
 	cd notebooks && ../$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
-	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $(NOTEBOOKS))
+	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False \
+	  $(notdir $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS)),$(NOTEBOOKS)))
+
+# Notebooks that read the real data; validated only when $SIXPOINT_VGG_DATA is set.
+REAL_DATA_NOTEBOOKS := notebooks/05_real_images.ipynb
+ifeq ($(SIXPOINT_VGG_DATA),)
+NBVAL_SKIP := $(foreach nb,$(REAL_DATA_NOTEBOOKS),--ignore=$(nb))
+endif
 
 test: $(STAMP)
 	$(PY) -m pytest sixpoint tests README.md
-	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg
+	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
+	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
 
 benchmark: $(STAMP)
 	$(PY) benchmarks/accuracy.py

@@ -84,3 +84,46 @@ def plot_distance(study):
     ax.set_xlabel("largest angle between the triplet's cameras (deg)")
     ax.set_ylabel("median relative error of (alpha, beta, gamma)")
     return figure
+
+
+def plot_reconstruction(study, title=""):
+    """Fig. 3 style: rectified projective reconstruction (stars) against the given 3-D points
+    (dots), in two orthogonal projections."""
+    figure, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    for ax, (a, b) in zip(axes, ((0, 2), (0, 1))):
+        ax.plot(study["given"][:, a], study["given"][:, b], ".", color="0.5", label="given 3-D points")
+        ax.plot(study["rectified"][:, a], study["rectified"][:, b], "*", ms=4, color="tab:red",
+                label="ours, rectified from three views")
+        ax.set_xlabel("xyz"[a]), ax.set_ylabel("xyz"[b]), ax.set_aspect("equal", "datalim")
+    axes[0].legend(fontsize=8)
+    figure.suptitle(title)
+    return figure
+
+
+def plot_model_check(checks: dict):
+    """Histograms of |relation (3) residual| for true and random six-point sets."""
+    figure, ax = plt.subplots(figsize=(6, 3.5))
+    bins = np.logspace(-7, 0, 50)
+    for label, table in checks.items():
+        for kind, style in (("true", "-"), ("random", "--")):
+            values = table.loc[table["kind"] == kind, "residual"]
+            ax.hist(values, bins=bins, histtype="step", ls=style, density=True,
+                    label=f"{label}: {kind} sets")
+    ax.set_xscale("log")
+    ax.set_xlabel("|normalised residual of relation (3)|")
+    ax.legend(fontsize=7)
+    return figure
+
+
+def plot_epipolar_lines(points_i, points_j, F, size, count=12):
+    """Epipolar lines in view j of ``count`` points of view i (F with x_j^T F x_i = 0)."""
+    figure, ax = plt.subplots(figsize=(5, 4))
+    pick = np.linspace(0, len(points_i) - 1, count).astype(int)
+    lines = np.c_[points_i[pick], np.ones(count)] @ F.T
+    xs = np.array([0.0, size[0]])
+    for (a, b, c), p in zip(lines, points_j[pick]):
+        ax.plot(xs, -(a * xs + c) / b, lw=0.7)
+        ax.plot(*p, "k.")
+    ax.set_xlim(0, size[0]), ax.set_ylim(size[1], 0)
+    ax.set_title("epipolar lines from six-point cameras, and the matching corners")
+    return figure

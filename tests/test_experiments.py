@@ -52,7 +52,7 @@ class TestTables:
 
 
 class TestPaperTables:
-    @pytest.mark.parametrize("number, rows", [(1, 11), (2, 8), (3, 6), (4, 6), (5, 6)])
+    @pytest.mark.parametrize("number, rows", [(1, 11), (2, 8), (3, 6), (4, 6), (5, 6), (6, 17), (7, 7)])
     def test_transcriptions_load(self, number, rows):
         assert len(paper_tables.load_paper_table(number)) == rows
 

@@ -1,0 +1,214 @@
+"""The real-image studies of Sec. V and VI-B on the Oxford VGG sequences.
+
+* :func:`choose_reference_points` -- the five reference points, by a conditioning rule;
+* :func:`table_seven` -- every other point as the sixth: invariants from three views beside
+  those of the given 3-D points (the Table VII analogue);
+* :func:`reconstruction_study` -- projective reconstruction of all points from the cameras of
+  one six-point set, rectified to Euclidean with the five reference points (Fig. 3);
+* :func:`epipolar_study` -- F of every pair from six points against F of the given cameras;
+* :func:`model_check` -- relation (3) for true and for random six-point sets.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pandas as pd
+
+from .batch import solve_three_views_batch
+from .collineations import normalizing_similarity, space_collineation
+from .epipolar import fundamental_matrix
+from .experiments import closest_in_batch
+from .invariants import image_invariants, relation_residual, space_invariants
+from .reconstruction import reconstruct, reprojection_errors
+from .solve import solve_three_views
+
+__all__ = ["conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
+           "reconstruction_study", "epipolar_study", "model_check"]
+
+
+def _unit_rows(points):
+    homogeneous = np.c_[points, np.ones(len(points))]
+    normal = homogeneous @ normalizing_similarity(homogeneous).T
+    return normal / np.linalg.norm(normal, axis=1, keepdims=True)
+
+
+def conditioning(points3d, images) -> float:
+    """Worst-case conditioning of a five-point basis: the smallest of the normalised 4-point
+    determinants of the 3-D points (non-coplanarity) and of the 3-point determinants of image
+    points 1-4 in every view (non-collinearity).  Larger is better; 0 is degenerate."""
+    space = _unit_rows(points3d)
+    values = [abs(np.linalg.det(space[list(q)])) for q in itertools.combinations(range(5), 4)]
+    for image in images:
+        plane = _unit_rows(image[:4])
+        values += [abs(np.linalg.det(plane[list(t)])) for t in itertools.combinations(range(4), 3)]
+    return float(min(values))
+
+
+def choose_reference_points(sequence, views, samples=4000, rng=0) -> np.ndarray:
+    """Five reference points (indices into ``sequence.points``) seen in ``views``.
+
+    The rule: among ``samples`` seeded random 5-subsets of the points seen in all three views,
+    the one with the largest :func:`conditioning` -- the paper's remark that the choice of basis
+    matters, made explicit.  Near-coplanar or near-collinear bases blow up every invariant.
+    """
+    rng = np.random.default_rng(rng)
+    seen = sequence.seen_in(views)
+    best, best_score = None, -1.0
+    for _ in range(samples):
+        subset = rng.choice(seen, 5, replace=False)
+        score = conditioning(sequence.points[subset], sequence.tracks(views, subset))
+        if score > best_score:
+            best, best_score = subset, score
+    return np.sort(best)
+
+
+def table_seven(sequence, views, reference) -> pd.DataFrame:
+    """Table VII analogue: each other point seen in ``views`` as the sixth.
+
+    Columns: ``sixth`` (point index), known ``alpha, beta, gamma`` from the given 3-D points,
+    ``computed_*`` (the closest real solution), ``unique``, ``n_real`` and ``rel_error``.
+    """
+    reference = list(reference)
+    others = [p for p in sequence.seen_in(views) if p not in reference]
+    views_batch = np.stack([sequence.tracks(views, reference + [p]) for p in others])
+    known = np.array([space_invariants(sequence.points[reference + [p]]) for p in others])
+    result = solve_three_views_batch(views_batch)
+    records = []
+    for n, p in enumerate(others):
+        closest, count = closest_in_batch(
+            type(result)(result.invariants[n:n + 1], result.counts[n:n + 1],
+                         result.degenerate[n:n + 1]), known[n])
+        closest = closest[0]
+        records.append({"sixth": int(p), "alpha": known[n, 0], "beta": known[n, 1],
+                        "gamma": known[n, 2], "computed_alpha": closest[0],
+                        "computed_beta": closest[1], "computed_gamma": closest[2],
+                        "unique": bool(count[0] == 1), "n_real": int(count[0]),
+                        "rel_error": float(np.linalg.norm(closest - known[n])
+                                           / np.linalg.norm(known[n]))})
+    return pd.DataFrame.from_records(records)
+
+
+def summarize(table: pd.DataFrame) -> dict:
+    """Median relative error, share within 10 % and 1 %, share unique, number of sets."""
+    error = table["rel_error"].to_numpy()
+    return {"sets": len(table), "median_rel_error": float(np.nanmedian(error)),
+            "within_10pct": float(np.mean(error < 0.1)), "within_1pct": float(np.mean(error < 0.01)),
+            "unique_share": float(table["unique"].mean())}
+
+
+def _best_solution(solutions, tracks):
+    """The solution whose cameras reproject all ``tracks`` best (median error)."""
+    scored = []
+    for s in solutions:
+        X = reconstruct(s.cameras, tracks)
+        scored.append((np.median(reprojection_errors(s.cameras, X, tracks)), s, X))
+    return min(scored, key=lambda item: item[0])
+
+
+def reconstruction_study(sequence, views, reference, sixth) -> dict:
+    """Sec. V-B on real data: cameras from the six points ``reference + [sixth]``, all points seen
+    in ``views`` reconstructed, rectified by the inverse space collineation of the five
+    reference points, compared with the given 3-D points.
+
+    Among several solutions, the one whose cameras reproject all tracked points best is used
+    (with more than six points the solution is unique in practice, as the paper notes).
+    Returns the reprojection errors (V, n) px, the 3-D errors (n,) in the data's units, the
+    rectified points (n, 3), the given points (n, 3) and the number of real solutions.
+    """
+    six = list(reference) + [int(sixth)]
+    solutions = solve_three_views(sequence.tracks(views, six))
+    indices = sequence.seen_in(views)
+    tracks = sequence.tracks(views, indices)
+    _, solution, X = _best_solution(solutions, tracks)
+    # canonical frame -> Euclidean: A4^-1, with A4 the collineation of the known reference points
+    rectified = X @ np.linalg.inv(space_collineation(sequence.points[list(reference)])).T
+    rectified = rectified[:, :3] / rectified[:, 3:]
+    given = sequence.points[indices]
+    return {"reprojection": reprojection_errors(solution.cameras, X, tracks),
+            "error_3d": np.linalg.norm(rectified - given, axis=1), "rectified": rectified,
+            "given": given, "n_real": len(solutions), "indices": indices}
+
+
+def _symmetric_epipolar_distance(F, xi, xj):
+    xi = np.c_[xi, np.ones(len(xi))]
+    xj = np.c_[xj, np.ones(len(xj))]
+    lines_j = xi @ F.T            # epipolar lines in view j
+    lines_i = xj @ F              # epipolar lines in view i
+    algebraic = np.abs(np.sum(xj * lines_j, axis=1))
+    return 0.5 * (algebraic / np.linalg.norm(lines_j[:, :2], axis=1)
+                  + algebraic / np.linalg.norm(lines_i[:, :2], axis=1))
+
+
+def epipolar_study(sequence, views, reference, sixth) -> pd.DataFrame:
+    """Sec. V-C: F of every pair of ``views`` from the six-point cameras, against F of the given
+    cameras: median symmetric epipolar distance (px) of all points seen in both views."""
+    six = list(reference) + [int(sixth)]
+    indices = sequence.seen_in(views)
+    _, solution, _ = _best_solution(solve_three_views(sequence.tracks(views, six)),
+                                    sequence.tracks(views, indices))
+    records = []
+    for a, b in itertools.combinations(range(3), 2):
+        pair = sequence.seen_in([views[a], views[b]])
+        xi, xj = sequence.tracks([views[a], views[b]], pair)
+        ours = fundamental_matrix(solution.cameras, a, b)
+        given = fundamental_matrix(sequence.cameras[list(views)], a, b)
+        records.append({"pair": f"{views[a]},{views[b]}", "points": len(pair),
+                        "six_point_F_px": float(np.median(_symmetric_epipolar_distance(ours, xi, xj))),
+                        "given_cameras_F_px": float(np.median(
+                            _symmetric_epipolar_distance(given, xi, xj)))})
+    return pd.DataFrame.from_records(records)
+
+
+def model_check(sequence, view, reference, trials=2000, rng=0) -> pd.DataFrame:
+    """Relation (3) as a model check in one image (Sec. III-E): |residual| for the true
+    correspondences of every six-point set ``reference + [p]``, and for the same model matched
+    to random image corners."""
+    rng = np.random.default_rng(rng)
+    reference = list(reference)
+    seen = sequence.seen_in([view])
+    corners = sequence.corners[view]
+    records = []
+    for p in seen:
+        if p in reference:
+            continue
+        six = reference + [int(p)]
+        model = space_invariants(sequence.points[six])
+        true_image = corners[sequence.matches[six, view]]
+        records.append({"kind": "true", "residual": abs(relation_residual(
+            model, image_invariants(true_image)))})
+    models = [space_invariants(sequence.points[reference + [int(p)]])
+              for p in rng.choice([q for q in seen if q not in reference], trials)]
+    for model in models:
+        while True:
+            try:
+                image = image_invariants(corners[rng.choice(len(corners), 6, replace=False)])
+                break
+            except ValueError:
+                continue
+        records.append({"kind": "random", "residual": abs(relation_residual(model, image))})
+    return pd.DataFrame.from_records(records)
+
+
+def choose_sixth_point(sequence, views, reference) -> tuple[int, float]:
+    """The sixth point for the cameras, chosen from the images alone: the candidate whose
+    six-point solution reprojects all points seen in ``views`` best (median, px).
+
+    Returns ``(point index, median reprojection error)``.  No 3-D ground truth is used.
+    """
+    reference = list(reference)
+    tracks = sequence.tracks(views)
+    best = (None, np.inf)
+    for p in sequence.seen_in(views):
+        if p in reference:
+            continue
+        try:
+            solutions = solve_three_views(sequence.tracks(views, reference + [int(p)]))
+        except ValueError:
+            continue
+        if solutions:
+            error = _best_solution(solutions, tracks)[0]
+            if error < best[1]:
+                best = (int(p), float(error))
+    return best
