@@ -198,18 +198,20 @@ def triplet_spread_deg(triplet, parameters=None) -> float:
                      for a, b in itertools.combinations(range(3), 2)))
 
 
-def distance_study(noise=1.5, draws=100, rng=0) -> pd.DataFrame:
+def distance_study(noise=1.5, draws=100, rng=0, progress=None) -> pd.DataFrame:
     """Sec. VI-A.4 over all 84 triplets of the nine views: error against camera distance.
 
     One row per triplet: ``spread_deg``, the median relative error of the closest solution
     over ``draws`` Monte Carlo draws at +-``noise`` px, and the share of unique solutions.
+    ``progress``: optional wrapper of the loop over triplets (e.g. a progress bar).
     """
     truth = ground_truth()
     views = exact_views()
     triplets = list(itertools.combinations(range(1, 10), 3))
     rngs = np.random.default_rng(rng).spawn(len(triplets))
     records = []
-    for t, generator in zip(triplets, rngs):
+    pairs = list(zip(triplets, rngs))
+    for t, generator in (pairs if progress is None else progress(pairs)):
         inv, counts = monte_carlo(views[[v - 1 for v in t]], truth, noise, draws, generator)
         relative = np.linalg.norm(inv - truth, axis=1) / np.linalg.norm(truth)
         records.append({"triplet": _label(t), "spread_deg": triplet_spread_deg(t),

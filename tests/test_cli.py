@@ -1,0 +1,95 @@
+import json
+import pathlib
+
+import pytest
+
+from sixpoint import cli
+
+EXAMPLES = pathlib.Path(__file__).parents[1] / "data" / "examples"
+
+
+def run(capsys, *argv):
+    code = cli.main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+class TestSolve:
+    @pytest.mark.parametrize("name", ["paper_points_views123.json", "paper_points_views123.csv"])
+    def test_examples(self, capsys, name):
+        code, out, err = run(capsys, "solve", EXAMPLES / name)
+        assert code == 0 and not err
+        assert "3 real solutions" in out
+        import re
+        values = [tuple(map(float, m)) for m in re.findall(
+            r"alpha = (\S+)  beta = (\S+)  gamma = (\S+)", out)]
+        assert any(abs(a - 0.526421) < 1e-5 and abs(b - 1.880619) < 1e-5
+                   and abs(g - 0.745763) < 1e-5 for a, b, g in values)
+
+    def test_json_output_and_cameras(self, capsys):
+        code, out, _ = run(capsys, "solve", EXAMPLES / "paper_points_views123.json", "--json",
+                           "--cameras")
+        document = json.loads(out)
+        assert code == 0 and document["count"] == 3 and document["unique"] is False
+        assert len(document["solutions"][0]["cameras"]) == 3
+
+    def test_cameras_text(self, capsys):
+        code, out, _ = run(capsys, "solve", EXAMPLES / "paper_points_views123.csv", "--cameras",
+                           "--method", "cubic")
+        assert code == 0 and out.count("camera 3:") == 3
+
+    def test_unique_flag(self, capsys, tmp_path):
+        import numpy as np
+        from sixpoint.simulation import random_problem
+        views = random_problem(rng=8).views  # seed 8 has a unique real solution
+        path = tmp_path / "one.json"
+        path.write_text(json.dumps({"views": views.tolist()}))
+        code, out, _ = run(capsys, "solve", path)
+        assert code == 0 and "(unique)" in out
+
+
+@pytest.mark.parametrize("name, content, message", [
+    ("missing.json", None, "no such file"),
+    ("a.txt", "x", "unknown format '.txt'"),
+    ("a.json", "{\n  \"views\": [1, 2,\n", "line 3: invalid JSON"),
+    ("a.json", '{"points": []}', "key 'views': missing"),
+    ("a.json", '{"views": [[], [], []]}', "key 'views[0]': expected a list of 6 points"),
+    ("a.json", '{"views": [[[1, 2], [1, 2], [1, 2], [1, 2], [1, 2], [1, "a"]], [], []]}',
+     "key 'views[0][5]'"),
+    ("a.csv", "v,p,x,y\n", "line 1: expected the header"),
+    ("a.csv", "view,point,x,y\n1,1,2\n", "line 2: expected 4 fields"),
+    ("a.csv", "view,point,x,y\n1,one,2,3\n", "line 2: view and point must be integers"),
+    ("a.csv", "view,point,x,y\n4,1,2,3\n", "line 2: view must be 1-3"),
+    ("a.csv", "view,point,x,y\n1,1,2,3\n1,1,2,3\n", "line 3: view 1 point 1 given twice"),
+    ("a.csv", "view,point,x,y\n1,1,2,3\n", "view 1 point 2 is missing"),
+])
+def test_bad_files(capsys, tmp_path, name, content, message):
+    path = tmp_path / name
+    if content is not None:
+        path.write_text(content)
+    code, out, err = run(capsys, "solve", path)
+    assert code == 2 and not out
+    assert err.count("\n") == 1 and message in err and str(path) in err
+    assert "Traceback" not in err
+
+
+def test_degenerate_file(capsys, tmp_path):
+    views = [[[0, 0], [1, 1], [2, 2], [0, 1], [3, 1], [1, 4]]] * 3
+    path = tmp_path / "collinear.json"
+    path.write_text(json.dumps({"views": views}))
+    code, _, err = run(capsys, "solve", path)
+    assert code == 2 and "degenerate configuration" in err and "collinear" in err
+
+
+def test_reproduce_one_table(capsys, tmp_path, monkeypatch):
+    import sixpoint.report
+    monkeypatch.setattr(sixpoint.report, "FIGURES_DIR", tmp_path)
+    code, _, err = run(capsys, "reproduce", "--table", "III")
+    assert code == 0 and "Table III" in err
+    assert (tmp_path / "table3_ours.csv").is_file() and (tmp_path / "table3_ours.md").is_file()
+
+
+def test_reproduce_help_lists_tables(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["reproduce", "--help"])
+    assert "monte-carlo" in capsys.readouterr().out
