@@ -127,3 +127,26 @@ def plot_epipolar_lines(points_i, points_j, F, size, count=12):
     ax.set_xlim(0, size[0]), ax.set_ylim(size[1], 0)
     ax.set_title("epipolar lines from six-point cameras, and the matching corners")
     return figure
+
+
+def plot_residuals(residuals: dict):
+    """Histograms of reprojection residuals (px) after bundle adjustment."""
+    figure, ax = plt.subplots(figsize=(5.5, 3.5))
+    for label, values in residuals.items():
+        ax.hist(values, bins=np.linspace(0, 2, 41), histtype="step", density=True, label=label)
+    ax.set_xlabel("reprojection error after bundle adjustment (px)")
+    ax.legend(fontsize=7)
+    return figure
+
+
+def plot_two_view(comparison):
+    """Median relative error of the invariants against noise: three views vs two views."""
+    figure, ax = plt.subplots(figsize=(5, 3.5))
+    for column, label, style in (("three_views", "three views, six points", "o-"),
+                                 ("two_views_numpy", "two views, seven points (numpy)", "s--"),
+                                 ("two_views_opencv", "two views, seven points (OpenCV)", "x:")):
+        ax.plot(comparison["noise"], comparison[f"{column}_median_rel_error"], style, label=label)
+    ax.set_xlabel("uniform noise +-k (px)")
+    ax.set_ylabel("median relative error")
+    ax.legend(fontsize=7)
+    return figure

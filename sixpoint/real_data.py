@@ -87,7 +87,9 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
                         "unique": bool(count[0] == 1), "n_real": int(count[0]),
                         "rel_error": float(np.linalg.norm(closest - known[n])
                                            / np.linalg.norm(known[n]))})
-    return pd.DataFrame.from_records(records)
+    table = pd.DataFrame.from_records(records)
+    table.attrs["reference"] = [int(r) for r in reference]
+    return table
 
 
 def summarize(table: pd.DataFrame) -> dict:

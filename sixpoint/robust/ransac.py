@@ -1,0 +1,121 @@
+"""RANSAC over six-point samples of three views (after Schaffalitzky, Zisserman, Hartley and
+Torr, "A six point solution for structure and motion", ECCV 2000).
+
+generate: the minimal solver on a random six-point sample gives up to three camera triplets;
+score: every point is triangulated with each triplet (:func:`sixpoint.reconstruct`) and counted
+as an inlier when its largest reprojection error over the three views is below ``threshold``;
+refine: the best triplet is re-estimated from its inliers by :func:`bundle_adjust`.
+
+Stopping rule: the standard adaptive count ``log(1 - confidence) / log(1 - w^6)`` with ``w`` the
+best inlier ratio so far, capped by ``max_iterations``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validation import DegenerateConfigurationError, as_point_stack
+from ..reconstruction import reconstruct, reprojection_errors
+from ..solve import solve_three_views
+
+__all__ = ["RansacResult", "ransac_three_views", "required_iterations"]
+
+
+@dataclass(frozen=True)
+class RansacResult:
+    """Outcome of :func:`ransac_three_views`.
+
+    Attributes
+    ----------
+    cameras : ndarray, shape (3, 3, 4)
+        The best minimal solution's cameras.
+    points : ndarray, shape (n, 4)
+        All points triangulated with them.
+    inliers : ndarray of bool, shape (n,)
+    sample : ndarray of int, shape (6,)
+        The six points of the best sample.
+    iterations : int
+        Samples drawn.
+    """
+
+    cameras: np.ndarray
+    points: np.ndarray
+    inliers: np.ndarray
+    sample: np.ndarray
+    iterations: int
+
+
+def required_iterations(inlier_ratio: float, confidence: float, sample_size: int = 6) -> float:
+    """Samples needed to draw one all-inlier sample with probability ``confidence``."""
+    good = inlier_ratio ** sample_size
+    if good <= 0:
+        return np.inf
+    if good >= 1:
+        return 1.0
+    return float(np.log(1 - confidence) / np.log(1 - good))
+
+
+def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000, rng=None,
+                       method="p5") -> RansacResult:
+    """Robust cameras of three views from n >= 6 point tracks.
+
+    Parameters
+    ----------
+    tracks : array_like, shape (3, n, 2)
+        Pixels of n points in the three views.
+    threshold : float
+        Inlier threshold on the largest reprojection error over the views (px).
+    confidence : float
+        Probability of having drawn one all-inlier sample, for the adaptive stopping rule.
+    max_iterations : int
+    rng : None, int or numpy.random.Generator
+        Seed or generator (:func:`numpy.random.default_rng`).
+
+    Returns
+    -------
+    RansacResult
+
+    Raises
+    ------
+    ValueError
+        Fewer than six points, bad shapes, NaN.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=40)
+    >>> tracks = problem.views + np.random.default_rng(1).uniform(-0.3, 0.3, problem.views.shape)
+    >>> tracks[:, :8] += np.random.default_rng(2).uniform(-40, 40, (3, 8, 2))   # 8 outliers
+    >>> result = ransac_three_views(tracks, threshold=2.0, rng=0)
+    >>> int(result.inliers.sum()), bool(result.inliers[:8].any())
+    (32, False)
+    """
+    views = as_point_stack(tracks, "tracks", (2, 3), min_count=6, views=3)
+    pixels = views[..., :2] / views[..., 2:]
+    n = pixels.shape[1]
+    rng = np.random.default_rng(rng)
+    best = None
+    best_count, iteration, needed = -1, 0, float(max_iterations)
+    while iteration < min(needed, max_iterations):
+        iteration += 1
+        sample = rng.choice(n, 6, replace=False)
+        try:
+            solutions = solve_three_views(pixels[:, sample], method=method)
+        except DegenerateConfigurationError:
+            continue
+        for solution in solutions:
+            with np.errstate(all="ignore"):
+                points = reconstruct(solution.cameras, pixels)
+                error = np.nanmax(reprojection_errors(solution.cameras, points, pixels), axis=0)
+            inliers = error < threshold
+            count = int(inliers.sum())
+            if count > best_count:
+                best_count = count
+                best = RansacResult(solution.cameras, points, inliers, np.sort(sample), iteration)
+                needed = required_iterations(count / n, confidence)
+    if best is None:
+        raise DegenerateConfigurationError("`tracks`: no six-point sample gave a solution")
+    return RansacResult(best.cameras, best.points, best.inliers, best.sample, iteration)

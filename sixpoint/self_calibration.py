@@ -1,0 +1,154 @@
+"""Self-calibration from three projective cameras (Sec. V-D), by the absolute dual quadric.
+
+The paper states that a camera can be self-calibrated from six points in three images (its
+cameras then being known up to a collineation).  Implemented here for a camera with constant
+intrinsics under the assumptions **zero skew, unit aspect ratio and known principal point**
+(a camera with an unknown focal length): after moving the principal point to the origin, the
+dual image of the absolute conic ``w* = P Q* P^T`` is ``diag(f^2, f^2, 1)`` for every view, which
+gives four *linear* equations per view in the ten entries of the absolute dual quadric ``Q*``
+(``w12 = w13 = w23 = 0``, ``w11 = w22``).  Three views give 12 equations for the 9 degrees of
+freedom of ``Q*``: the minimal data suffice.  The absolute dual quadric is chosen over the Kruppa
+equations because it is linear under these assumptions and gives the metric upgrade directly
+(``Q* = H diag(1, 1, 1, 0) H^T``).
+
+With a fully unknown constant K (five parameters) three views still give six Kruppa equations in
+theory, but no linear method exists: that case is not implemented.  Critical motions (e.g. all
+rotations about one axis with a varying focal length) make the linear system rank-deficient; the
+residual singular values are returned so that a caller can see it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import DegenerateConfigurationError
+
+__all__ = ["SelfCalibration", "self_calibrate", "reference_calibration", "noise_study"]
+
+_PAIRS = [(i, j) for i in range(4) for j in range(i, 4)]
+
+
+def _symmetric(q):
+    Q = np.zeros((4, 4))
+    for value, (i, j) in zip(q, _PAIRS):
+        Q[i, j] = Q[j, i] = value
+    return Q
+
+
+def _quadratic_row(a, b):
+    """Coefficients of ``a^T Q b`` in the ten entries of symmetric Q."""
+    return np.array([a[i] * b[j] + (a[j] * b[i] if i != j else 0) for i, j in _PAIRS])
+
+
+class SelfCalibration(dict):
+    """``K`` (3, 3), ``focal``, ``rectification`` H (4, 4) (metric cameras are ``P @ H``),
+    ``quadric`` Q* (4, 4) and ``singular_values`` of the linear system."""
+
+
+def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
+    """Constant K with zero skew, unit aspect ratio and known principal point, from V >= 3
+    projective cameras (any frame, e.g. ``Solution.cameras``).
+
+    Parameters
+    ----------
+    cameras : array_like, shape (V, 3, 4)
+    principal_point : (2,) pixels
+    scale : float
+        A rough focal length (px) for conditioning only.
+
+    Returns
+    -------
+    SelfCalibration
+
+    Raises
+    ------
+    DegenerateConfigurationError
+        The estimated absolute conic is not positive (noise, or a critical motion).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sixpoint import solve_three_views
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=5)                        # focal 800 px, centre (256, 256)
+    >>> calibrations = [self_calibrate(s.cameras, (256, 256))
+    ...                 for s in solve_three_views(problem.views)]
+    >>> bool(min(abs(c["focal"] - 800) for c in calibrations) < 1e-6 * 800)
+    True
+    """
+    cameras = np.asarray(cameras, dtype=float)
+    T = np.array([[1 / scale, 0, -principal_point[0] / scale],
+                  [0, 1 / scale, -principal_point[1] / scale], [0, 0, 1.0]])
+    normal = np.einsum("ij,vjk->vik", T, cameras)
+    normal /= np.linalg.norm(normal, axis=(1, 2), keepdims=True)
+    rows = []
+    for P in normal:
+        p1, p2, p3 = P
+        rows += [_quadratic_row(p1, p2), _quadratic_row(p1, p3), _quadratic_row(p2, p3),
+                 _quadratic_row(p1, p1) - _quadratic_row(p2, p2)]
+    system = np.array(rows)
+    _, singular, vt = np.linalg.svd(system)
+    Q = _symmetric(vt[-1])
+    values, vectors = np.linalg.eigh(Q)
+    if np.sum(values > 0) < np.sum(values < 0):    # Q* is positive semi-definite up to sign
+        values, vectors = -values[::-1], vectors[:, ::-1]
+    order = np.argsort(-values)
+    values, vectors = values[order], vectors[:, order]
+    values[3] = 0.0                                # enforce rank 3
+    Q = (vectors * values) @ vectors.T
+    omegas = np.einsum("vij,jk,vlk->vil", normal, Q, normal)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        omegas = omegas / omegas[:, 2:, 2:]
+        squared = float(np.mean((omegas[:, 0, 0] + omegas[:, 1, 1]) / 2))
+    if not (np.isfinite(squared) and squared > 0):
+        raise DegenerateConfigurationError(
+            "`cameras`: the estimated dual image of the absolute conic is not positive "
+            "(too much noise, or a critical motion): no focal length")
+    focal = float(np.sqrt(squared) * scale)
+    H = vectors @ np.diag(np.r_[np.sqrt(np.abs(values[:3])), 1.0])
+    K = np.array([[focal, 0, principal_point[0]], [0, focal, principal_point[1]], [0, 0, 1.0]])
+    return SelfCalibration(K=K, focal=focal, rectification=H, quadric=Q,
+                           singular_values=singular)
+
+
+def reference_calibration(camera) -> np.ndarray:
+    """K (3, 3) of a given camera matrix (RQ decomposition, positive diagonal, K[2, 2] = 1)."""
+    from scipy.linalg import rq
+    K, R = rq(np.asarray(camera, dtype=float)[:, :3])
+    signs = np.diag(np.sign(np.diag(K)))
+    K = K @ signs
+    return K / K[2, 2]
+
+
+def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
+    """Median relative focal-length error of :func:`self_calibrate` on random generic problems
+    (six points, three cameras, focal 800 px, principal point known), against uniform noise;
+    the solution closest to the truth is used."""
+    import pandas as pd
+
+    from .invariants import space_invariants
+    from .simulation import random_problem
+    from .solve import solve_three_views
+    generator = np.random.default_rng(rng)
+    records = []
+    for noise in levels:
+        errors = []
+        for _ in range(problems):
+            problem = random_problem(rng=generator)
+            views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
+            truth = np.array(space_invariants(problem.points))
+            try:
+                solution = min(solve_three_views(views),
+                               key=lambda s: np.linalg.norm(s.invariants - truth))
+            except ValueError:
+                continue
+            try:
+                focal = self_calibrate(solution.cameras, (256, 256))["focal"]
+            except DegenerateConfigurationError:
+                focal = np.inf                       # counted as a failure
+            errors.append(abs(focal - 800) / 800)
+        errors = np.array(errors)
+        records.append({"noise": noise, "median_rel_focal_error": float(np.median(errors)),
+                        "within_5pct": float(np.mean(errors < 0.05)),
+                        "failed": float(np.mean(~np.isfinite(errors)))})
+    return pd.DataFrame.from_records(records)

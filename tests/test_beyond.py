@@ -1,0 +1,157 @@
+"""Robust estimation, the two-view route, self-calibration and the basis order."""
+
+import numpy as np
+import pytest
+
+from sixpoint import DegenerateConfigurationError, solve_three_views, space_invariants
+from sixpoint.basis_order import best_basis_order, candidate_orders
+from sixpoint.robust import bundle_adjust, ransac_three_views
+from sixpoint.robust.ransac import required_iterations
+from sixpoint.robust.studies import choose_by_fourth_view, choose_by_seventh_point
+from sixpoint.self_calibration import reference_calibration, self_calibrate
+from sixpoint.simulation import random_problem
+from sixpoint.two_view import (invariants_from_fundamental, opencv_seven_point,
+                               seven_point_fundamental)
+
+
+def noisy_problem(seed, n_points=40, noise=0.3, outliers=0):
+    problem = random_problem(rng=seed, n_points=n_points)
+    rng = np.random.default_rng(seed)
+    tracks = problem.views + rng.uniform(-noise, noise, problem.views.shape)
+    tracks[:, :outliers] += rng.uniform(-50, 50, (3, outliers, 2))
+    return problem, tracks
+
+
+class TestRansac:
+    def test_finds_the_outliers(self):
+        _, tracks = noisy_problem(1, outliers=10)
+        result = ransac_three_views(tracks, threshold=2.0, rng=0)
+        assert not result.inliers[:10].any() and result.inliers[10:].mean() > 0.9
+
+    def test_seeded(self):
+        _, tracks = noisy_problem(2, outliers=5)
+        a, b = (ransac_three_views(tracks, threshold=2.0, rng=3) for _ in range(2))
+        assert np.array_equal(a.sample, b.sample) and a.iterations == b.iterations
+
+    def test_adaptive_stopping(self):
+        assert required_iterations(1.0, 0.99) == 1.0
+        assert required_iterations(0.5, 0.99) == pytest.approx(np.log(0.01) / np.log(1 - 0.5 ** 6))
+        _, tracks = noisy_problem(3)
+        assert ransac_three_views(tracks, threshold=2.0, rng=0, max_iterations=500).iterations < 20
+
+    def test_too_few_points(self):
+        with pytest.raises(ValueError, match="at least 6 points"):
+            ransac_three_views(np.ones((3, 5, 2)))
+
+
+class TestBundleAdjust:
+    def test_exact_data_stays_exact(self):
+        problem = random_problem(rng=4, n_points=20)
+        X = np.c_[problem.points, np.ones(20)]
+        result = bundle_adjust(problem.cameras, X, problem.views)
+        assert result.rms_before < 1e-9 and result.rms_after < 1e-9
+
+    def test_reduces_error_to_the_noise_level(self):
+        problem, tracks = noisy_problem(5, n_points=60, noise=0.5)
+        found = ransac_three_views(tracks, threshold=3.0, rng=0)
+        result = bundle_adjust(found.cameras, found.points, tracks)
+        assert result.rms_after < result.rms_before
+        assert result.rms_after < 0.5 * np.sqrt(2 / 3)  # the noise's own 2-D RMS (uniform +-0.5)
+
+    def test_robust_loss(self):
+        _, tracks = noisy_problem(6, outliers=3)
+        found = ransac_three_views(tracks, threshold=2.0, rng=0)
+        result = bundle_adjust(found.cameras, found.points, tracks, loss="huber", f_scale=1.0)
+        assert np.isfinite(result.rms_after)
+
+
+class TestDisambiguation:
+    def test_noise_free_choice_is_right(self):
+        for seed in range(20):
+            problem = random_problem(rng=seed, n_points=7, n_views=4)
+            solutions = solve_three_views(problem.views[:3, :6])
+            if len(solutions) < 2:
+                continue
+            truth = space_invariants(problem.points[:6])
+            right = int(np.argmin([np.linalg.norm(s.invariants - truth) for s in solutions]))
+            assert choose_by_seventh_point(solutions, problem.views[:3, 6]) == right
+            assert choose_by_fourth_view(solutions, problem.views[3, :6]) == right
+
+
+class TestTwoView:
+    def test_numpy_matches_opencv(self):
+        # OpenCV's FM_7POINT leaves epipolar distances of 1e-5 to 3e-3 px on exact data (ours:
+        # ~1e-13, test below), so the two agree to about 1e-4 in F
+        for seed in range(20):
+            problem = random_problem(rng=seed, n_points=7, n_views=2)
+            ours = seven_point_fundamental(*problem.views)
+            theirs = opencv_seven_point(*problem.views)
+            assert len(ours) == len(theirs), seed
+            for F in ours:
+                assert min(np.linalg.norm(F - G) for G in theirs) < 1e-4, seed
+
+    @staticmethod
+    def epipolar_distance(F, problem):
+        x1, x2 = (np.c_[v, np.ones(7)] for v in problem.views)
+        lines = x1 @ F.T
+        return np.max(np.abs(np.sum(x2 * lines, axis=1)) / np.linalg.norm(lines[:, :2], axis=1))
+
+    def test_accuracy_against_opencv(self):
+        for seed in range(10):
+            problem = random_problem(rng=seed, n_points=7, n_views=2)
+            assert max(self.epipolar_distance(F, problem)
+                       for F in seven_point_fundamental(*problem.views)) < 1e-9
+            assert max(self.epipolar_distance(F, problem)
+                       for F in opencv_seven_point(*problem.views)) < 1e-2
+
+    def test_epipolar_constraint(self):
+        problem = random_problem(rng=1, n_points=7, n_views=2)
+        for F in seven_point_fundamental(*problem.views):
+            r = np.einsum("ni,ij,nj->n", np.c_[problem.views[1], np.ones(7)], F,
+                          np.c_[problem.views[0], np.ones(7)])
+            assert np.abs(r).max() < 1e-8
+
+    def test_true_invariants_among_the_two_view_solutions(self):
+        problem = random_problem(rng=2, n_points=7, n_views=2)
+        truth = np.array(space_invariants(problem.points[:6]))
+        found = [invariants_from_fundamental(F, *problem.views)
+                 for F in seven_point_fundamental(*problem.views)]
+        assert min(np.linalg.norm(f - truth) / np.linalg.norm(truth) for f in found) < 1e-7
+
+
+class TestSelfCalibration:
+    def test_exact_data_give_the_focal_length(self):
+        for seed in range(10):
+            problem = random_problem(rng=seed)
+            truth = space_invariants(problem.points)
+            best = min(solve_three_views(problem.views),
+                       key=lambda s: np.linalg.norm(s.invariants - truth))
+            result = self_calibrate(best.cameras, (256, 256))
+            assert abs(result["focal"] - 800) < 1e-6 * 800, seed
+            metric = np.einsum("vij,jk->vik", best.cameras, result["rectification"])
+            K = reference_calibration(metric[0])
+            np.testing.assert_allclose(K, result["K"], rtol=1e-5, atol=1e-3)
+
+    def test_reference_calibration(self):
+        K = reference_calibration(random_problem(rng=0).cameras[1])
+        np.testing.assert_allclose(K, [[800, 0, 256], [0, 800, 256], [0, 0, 1]], atol=1e-8)
+
+    def test_not_positive_raises(self):
+        cameras = np.tile(np.eye(3, 4), (3, 1, 1)) * [[[1], [1], [-1]]]
+        with pytest.raises(DegenerateConfigurationError, match="not positive"):
+            self_calibrate(cameras, (0, 0))
+
+
+class TestBasisOrder:
+    def test_candidates(self):
+        orders = candidate_orders()
+        assert orders.shape == (30, 6) and np.array_equal(orders[0], np.arange(6))
+        assert all(sorted(o) == list(range(6)) for o in orders)
+
+    def test_prediction_of_default_matches_error_model(self):
+        from sixpoint.error_model import first_order_sd
+        problem = random_problem(rng=7)
+        _, predictions = best_basis_order(problem.views, problem.points)
+        truth = np.array(space_invariants(problem.points))
+        direct = np.linalg.norm(first_order_sd(problem.views, truth, 1.0)) / np.linalg.norm(truth)
+        assert predictions[0] == pytest.approx(direct, rel=1e-4)
