@@ -131,10 +131,11 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     if method not in METHODS:
         raise ValueError(f"`method` must be one of {sorted(METHODS)}, got {method!r}")
     stack = as_point_stack(views, "views", (2, 3), count=6, views=3)
-    _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
-    _check_independent(invariants, "views")
     result = solve_kernel(stack[None], method)
     if result["degenerate"][0]:
+        # the detailed checks name the view and the points; they run only when needed
+        _, _, _, invariants = view_invariants(stack)
+        _check_independent(invariants, "views")
         raise DegenerateConfigurationError("`views`: the cubic of the problem is degenerate")
     points = result["points"][0]
     keep = [r for r in range(3) if result["is_real"][0, r] or include_complex]
