@@ -25,6 +25,7 @@ from .reconstruction import reconstruct, reprojection_errors
 from .solve import solve_three_views
 
 __all__ = ["conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
+           "simulated_sequence",
            "reconstruction_study", "epipolar_study", "model_check"]
 
 
@@ -214,3 +215,16 @@ def choose_sixth_point(sequence, views, reference) -> tuple[int, float]:
             if error < best[1]:
                 best = (int(p), float(error))
     return best
+
+
+def simulated_sequence(n_points=200, noise=0.5, rng=0, distance=6.0):
+    """A :class:`sixpoint.vgg.Sequence` of three random cameras and ``n_points`` points (exact
+    3-D points and cameras, images with uniform +-``noise`` px), for running the real-data
+    studies on data with a known truth."""
+    from .simulation import random_problem
+    from .vgg import Sequence
+    generator = np.random.default_rng(rng)
+    problem = random_problem(rng=generator, n_points=n_points, n_views=3, distance=distance)
+    views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
+    matches = np.tile(np.arange(n_points)[:, None], (1, 3))
+    return Sequence("simulated", problem.cameras, list(views), matches, problem.points)

@@ -14,23 +14,33 @@ from ..solve import solve_three_views
 from .bundle import bundle_adjust
 from .ransac import ransac_three_views
 
-__all__ = ["robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
+__all__ = ["robust_fit", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
            "disambiguation_study"]
 
 
-def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0):
+def robust_fit(sequence, views, threshold=1.0, rng=0):
+    """RANSAC then bundle adjustment of the inliers, for all points seen in ``views``.
+
+    Returns ``(tracks, RansacResult, BundleResult)``.
+    """
+    tracks = sequence.tracks(views)
+    found = ransac_three_views(tracks, threshold=threshold, rng=rng)
+    refined = bundle_adjust(found.cameras, found.points[found.inliers], tracks[:, found.inliers])
+    return tracks, found, refined
+
+
+def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=None):
     """For the six-point sets of a Table VII analogue (``table`` from
     :func:`sixpoint.real_data.table_seven`, its reference points in ``reference``), the
     invariants from the RANSAC + bundle-adjusted reconstruction beside the minimal solution's.
 
     The six points of each set are triangulated with the refined cameras (inliers or not).
+    ``fit``: a :func:`robust_fit` result to reuse (else one is made with ``threshold``, ``rng``).
     Returns ``(summary dict, per-set DataFrame)``.
     """
     indices = sequence.seen_in(views)
-    tracks = sequence.tracks(views, indices)
-    found = ransac_three_views(tracks, threshold=threshold, rng=rng)
+    tracks, found, refined = robust_fit(sequence, views, threshold, rng) if fit is None else fit
     inliers = found.inliers
-    refined = bundle_adjust(found.cameras, found.points[inliers], tracks[:, inliers])
     records = []
     reference = table.attrs["reference"]
     for _, row in table.iterrows():
