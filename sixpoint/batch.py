@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, _as_real_array
-from ._small import cross, det3 as _det3, dot, norm_last
+from ._small import det3 as _det3, norm_last
+from .cameras import camera_scale, canonical_camera, pixel_camera
 from .invariants import invariants_from_coordinates
 from .polish import polish_points
 from .routes import p5_pencil, quan_cubic
@@ -94,24 +95,12 @@ def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
     """Pixel cameras (..., R, 3, 3, 4) of solutions ``points`` (..., R, 4) (Sec. V-A).
 
     ``p5``, ``p6`` (..., 3, 3): canonical images per view; ``inverse`` (..., 3, 3, 3): each
-    view's ``A^-1``.  ``k^(j)`` is the least-squares value of the three equations
-    ``(k s + g) x p6 = 0`` (:func:`sixpoint.cameras.camera_scale`).
+    view's ``A^-1``.
     """
-    P = points[..., :, None, :]                                      # (..., R, 1, 4)
-    xyz, t = P[..., :3], P[..., 3:]
-    s = xyz * p5[..., None, :, :]
-    g = t - xyz
-    a = cross(s, p6[..., None, :, :])
-    b = cross(g, p6[..., None, :, :])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k = -dot(a, b) / dot(a, a)                                   # (..., R, 3)
-    diagonal = p5[..., None, :, :] * k[..., None] - 1                # c11, c22, c33
-    canonical = np.zeros(diagonal.shape[:-1] + (3, 4), dtype=diagonal.dtype)
-    for m in range(3):
-        canonical[..., m, m] = diagonal[..., m]
-    canonical[..., :, 3] = 1
-    pixel = inverse[..., None, :, :, :] @ canonical
-    return pixel / norm_last(pixel.reshape(pixel.shape[:-2] + (12,)))[..., None, None]
+    points = points[..., :, None, :]                                  # (..., R, 1, 4)
+    p5, p6 = p5[..., None, :, :], p6[..., None, :, :]                 # (..., 1, 3, 3)
+    k = camera_scale(points, p5, p6)                                  # (..., R, 3)
+    return pixel_camera(canonical_camera(k, p5), inverse[..., None, :, :, :])
 
 
 def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,

@@ -16,18 +16,23 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._small import cross, dot, norm_last
+
 __all__ = ["camera_scale", "paper_camera_scales", "canonical_camera", "pixel_camera"]
 
 
 def camera_scale(point, p5, p6):
-    """``k^(j)`` for a solution ``point`` (4,) and the canonical images ``p5``, ``p6`` (3,)."""
+    """``k^(j)`` for solutions ``point`` (..., 4) and canonical images ``p5``, ``p6`` (..., 3).
+
+    The least-squares value of ``(k s + g) x p6 = 0`` with ``C P = k s + g``; plain (not
+    conjugated) products, so exact for complex roots too.  Broadcasts over leading axes.
+    """
     point, p5, p6 = (np.asarray(v) for v in (point, p5, p6))
-    xyz, t = point[:3], point[3]
-    s = xyz * p5               # C P = k s + g
-    g = t - xyz
-    a = np.cross(s, p6)
-    b = np.cross(g, p6)
-    return -(a @ b) / (a @ a)  # plain (not conjugated) products: exact for complex roots too
+    xyz, t = point[..., :3], point[..., 3:]
+    a = cross(xyz * p5, p6)       # s = xyz * p5
+    b = cross(t - xyz, p6)        # g = t - xyz
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return -dot(a, b) / dot(a, a)
 
 
 def paper_camera_scales(invariants, p5, p6):
@@ -41,15 +46,19 @@ def paper_camera_scales(invariants, p5, p6):
 
 
 def canonical_camera(k, p5) -> np.ndarray:
-    """``C^(j)`` (3, 4) of Sec. V-A from ``k`` and ``(u5, v5, w5)``."""
-    c = np.asarray(p5) * k - 1
-    camera = np.zeros((3, 4), dtype=np.result_type(c, float))
-    camera[[0, 1, 2], [0, 1, 2]] = c
-    camera[:, 3] = 1
+    """``C^(j)`` (..., 3, 4) of Sec. V-A from ``k`` (...) and ``(u5, v5, w5)`` (..., 3)."""
+    diagonal = np.asarray(p5) * np.asarray(k)[..., None] - 1      # c11, c22, c33
+    camera = np.zeros(diagonal.shape[:-1] + (3, 4), dtype=diagonal.dtype)
+    for m in range(3):
+        camera[..., m, m] = diagonal[..., m]
+    camera[..., :, 3] = 1
     return camera
 
 
-def pixel_camera(camera, collineation) -> np.ndarray:
-    """The camera in the image's own coordinates, ``A^-1 C``, unit Frobenius norm."""
-    pixel = np.linalg.solve(collineation, camera)
-    return pixel / np.linalg.norm(pixel)
+def pixel_camera(camera, inverse_collineation) -> np.ndarray:
+    """The camera in the image's own coordinates, ``A^-1 C`` (..., 3, 4), unit Frobenius norm.
+
+    ``inverse_collineation`` (..., 3, 3) is the Appendix's ``A^-1`` of the image.
+    """
+    pixel = np.asarray(inverse_collineation) @ np.asarray(camera)
+    return pixel / norm_last(pixel.reshape(pixel.shape[:-2] + (12,)))[..., None, None]

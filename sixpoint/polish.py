@@ -11,17 +11,7 @@ import numpy as np
 
 from ._small import norm_last, solve3, sum_last
 
-__all__ = ["quadric_matrices", "equation_residuals", "polish_points"]
-
-
-def quadric_matrices(invariants) -> np.ndarray:
-    """Symmetric (..., 4, 4) matrices of ``F_j`` for invariants (..., 6)."""
-    i = np.asarray(invariants)
-    q = np.zeros(i.shape[:-1] + (4, 4), dtype=i.dtype)
-    for value, (a, b) in zip(np.moveaxis(i, -1, 0),
-                             ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))):
-        q[..., a, b] = q[..., b, a] = value / 2
-    return q
+__all__ = ["equation_residuals", "polish_points"]
 
 
 def equation_residuals(points, invariants) -> np.ndarray:
