@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 
-.PHONY: setup reproduce test benchmark clean
+.PHONY: setup reproduce test benchmark clean execute/%
 
 setup: $(STAMP)
 
@@ -24,13 +24,19 @@ $(STAMP): environment.txt pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
-reproduce: $(STAMP)
-	cd notebooks && ../$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
-	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False \
-	  $(notdir $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS)),$(NOTEBOOKS)))
+# Notebooks that read the real data; run and validated only when $SIXPOINT_VGG_DATA is set.
+REAL_DATA_NOTEBOOKS := notebooks/05_real_images.ipynb notebooks/07_beyond_the_paper.ipynb
+RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS)),$(NOTEBOOKS))
 
-# Notebooks that read the real data; validated only when $SIXPOINT_VGG_DATA is set.
-REAL_DATA_NOTEBOOKS := notebooks/05_real_images.ipynb
+# The notebooks write disjoint files under figures/, so they run two at a time (2 cores).
+reproduce: $(STAMP)
+	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
+	$(MAKE) -j2 $(addprefix execute/,$(RUN_NOTEBOOKS))
+
+execute/%.ipynb: $(STAMP)
+	cd $(dir $*) && $(CURDIR)/$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
+	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $*).ipynb
+
 ifeq ($(SIXPOINT_VGG_DATA),)
 NBVAL_SKIP := $(foreach nb,$(REAL_DATA_NOTEBOOKS),--ignore=$(nb))
 endif

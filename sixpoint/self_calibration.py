@@ -23,7 +23,8 @@ import numpy as np
 
 from ._validation import DegenerateConfigurationError
 
-__all__ = ["SelfCalibration", "self_calibrate", "reference_calibration", "noise_study"]
+__all__ = ["SelfCalibration", "self_calibrate", "reference_calibration", "metric_points",
+           "noise_study"]
 
 _PAIRS = [(i, j) for i in range(4) for j in range(i, 4)]
 
@@ -152,3 +153,11 @@ def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
                         "within_5pct": float(np.mean(errors < 0.05)),
                         "failed": float(np.mean(~np.isfinite(errors)))})
     return pd.DataFrame.from_records(records)
+
+
+def metric_points(points, rectification) -> np.ndarray:
+    """Upgrade projective points (n, 4) to the metric frame: ``X_m = H^-1 X`` (Euclidean
+    (n, 3), up to one similarity), with ``H`` the ``rectification`` of :func:`self_calibrate`
+    (the metric cameras are ``P @ H``)."""
+    metric = np.asarray(points, dtype=float) @ np.linalg.inv(rectification).T
+    return metric[:, :3] / metric[:, 3:]

@@ -155,3 +155,20 @@ class TestBasisOrder:
         truth = np.array(space_invariants(problem.points))
         direct = np.linalg.norm(first_order_sd(problem.views, truth, 1.0)) / np.linalg.norm(truth)
         assert predictions[0] == pytest.approx(direct, rel=1e-4)
+
+
+def test_metric_upgrade_recovers_shape():
+    """Projective reconstruction -> metric with the self-calibrated H: the true points up to a
+    similarity (all distance ratios equal)."""
+    from sixpoint import reconstruct
+    from sixpoint.self_calibration import metric_points
+    problem = random_problem(rng=3, n_points=25)
+    truth = space_invariants(problem.points[:6])
+    best = min(solve_three_views(problem.views[:, :6]),
+               key=lambda s: np.linalg.norm(s.invariants - truth))
+    H = self_calibrate(best.cameras, (256, 256))["rectification"]
+    metric = metric_points(reconstruct(best.cameras, problem.views), H)
+    a, b = np.triu_indices(25, 1)
+    ratio = (np.linalg.norm(metric[a] - metric[b], axis=1)
+             / np.linalg.norm(problem.points[a] - problem.points[b], axis=1))
+    assert np.ptp(ratio) < 1e-6 * ratio.mean()

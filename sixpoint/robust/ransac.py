@@ -1,7 +1,8 @@
 """RANSAC over six-point samples of three views (after Schaffalitzky, Zisserman, Hartley and
 Torr, "A six point solution for structure and motion", ECCV 2000).
 
-generate: the minimal solver on a random six-point sample gives up to three camera triplets;
+generate: the minimal solver on random six-point samples (a batch at a time, through the batch
+solver) gives up to three camera triplets per sample;
 score: every point is triangulated with each triplet (:func:`sixpoint.reconstruct`) and counted
 as an inlier when its largest reprojection error over the three views is below ``threshold``;
 refine: the best triplet is re-estimated from its inliers by :func:`bundle_adjust`.
@@ -18,7 +19,7 @@ import numpy as np
 
 from .._validation import DegenerateConfigurationError, as_point_stack
 from ..reconstruction import reconstruct, reprojection_errors
-from ..solve import solve_three_views
+from ..batch import solve_three_views_batch
 
 __all__ = ["RansacResult", "ransac_three_views", "required_iterations"]
 
@@ -58,7 +59,7 @@ def required_iterations(inlier_ratio: float, confidence: float, sample_size: int
 
 
 def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000, rng=None,
-                       method="p5") -> RansacResult:
+                       method="p5", batch=16) -> RansacResult:
     """Robust cameras of three views from n >= 6 point tracks.
 
     Parameters
@@ -72,6 +73,10 @@ def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2
     max_iterations : int
     rng : None, int or numpy.random.Generator
         Seed or generator (:func:`numpy.random.default_rng`).
+    method : {"p5", "cubic"}
+    batch : int
+        Samples drawn and solved together (:func:`sixpoint.solve_three_views_batch`); the
+        stopping rule is still checked after every sample.
 
     Returns
     -------
@@ -100,22 +105,27 @@ def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2
     best = None
     best_count, iteration, needed = -1, 0, float(max_iterations)
     while iteration < min(needed, max_iterations):
-        iteration += 1
-        sample = rng.choice(n, 6, replace=False)
-        try:
-            solutions = solve_three_views(pixels[:, sample], method=method)
-        except DegenerateConfigurationError:
-            continue
-        for solution in solutions:
-            with np.errstate(all="ignore"):
-                points = reconstruct(solution.cameras, pixels)
-                error = np.nanmax(reprojection_errors(solution.cameras, points, pixels), axis=0)
-            inliers = error < threshold
-            count = int(inliers.sum())
-            if count > best_count:
-                best_count = count
-                best = RansacResult(solution.cameras, points, inliers, np.sort(sample), iteration)
-                needed = required_iterations(count / n, confidence)
+        # generate: a batch of samples, solved at once by the batch solver
+        size = int(min(batch, max_iterations - iteration))
+        samples = np.array([rng.choice(n, 6, replace=False) for _ in range(size)])
+        solved = solve_three_views_batch(pixels[:, samples].transpose(1, 0, 2, 3), method=method,
+                                         return_cameras=True)
+        for k, sample in enumerate(samples):
+            iteration += 1
+            # score: every real solution by the consensus of all points
+            for r in range(solved.counts[k]):
+                cameras = solved.cameras[k, r]
+                with np.errstate(all="ignore"):
+                    points = reconstruct(cameras, pixels)
+                    error = np.nanmax(reprojection_errors(cameras, points, pixels), axis=0)
+                inliers = error < threshold
+                count = int(inliers.sum())
+                if count > best_count:
+                    best_count = count
+                    best = RansacResult(cameras, points, inliers, np.sort(sample), iteration)
+                    needed = required_iterations(count / n, confidence)
+            if iteration >= min(needed, max_iterations):
+                break
     if best is None:
         raise DegenerateConfigurationError("`tracks`: no six-point sample gave a solution")
     return RansacResult(best.cameras, best.points, best.inliers, best.sample, iteration)
