@@ -20,7 +20,14 @@ __all__ = ["candidate_orders", "predicted_relative_sd", "best_basis_order"]
 
 def candidate_orders() -> np.ndarray:
     """30 orderings (30, 6): each point as the sixth, the other five in the five rotations.
-    The first is the default order ``0, 1, 2, 3, 4, 5``."""
+    The first is the default order ``0, 1, 2, 3, 4, 5``.
+
+    Examples
+    --------
+    >>> orders = candidate_orders()
+    >>> orders.shape, orders[0].tolist(), orders[5].tolist()
+    ((30, 6), [0, 1, 2, 3, 4, 5], [1, 2, 3, 4, 5, 0])
+    """
     orders = []
     for sixth in (5, 0, 1, 2, 3, 4):
         rest = [p for p in range(6) if p != sixth]
@@ -34,6 +41,16 @@ def predicted_relative_sd(views, orders, references, step=1e-5) -> np.ndarray:
 
     ``views`` (3, 6, 2); ``references`` (len(orders), 3): for each ordering, the invariants of the
     solution to follow (e.g. from known 3-D points, or a reconstruction with more points).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=4)
+    >>> orders = candidate_orders()[:2]
+    >>> references = [space_invariants(problem.points[o]) for o in orders]
+    >>> predicted_relative_sd(problem.views, orders, references).shape
+    (2,)
     """
     views = np.asarray(views, dtype=float)
     orders = np.asarray(orders)

@@ -43,6 +43,13 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     the Appendix's ``A^-1`` in the caller's coordinates (None unless ``with_inverse``), and
     ``bad`` (...) flags: a point at
     infinity, two coincident points, or three collinear basis points.
+
+    Examples
+    --------
+    >>> x = np.c_[[[0, 0], [1, 0], [0, 1], [1, 1], [2, 3], [5, 1]], np.ones(6)]
+    >>> p5, p6, inverse, bad = canonical_views(x)
+    >>> bool(bad), np.round(inverse @ [1.0, 1.0, 1.0] / (inverse @ [1.0, 1.0, 1.0])[2], 12) + 0.0
+    (False, array([1., 1., 1.]))
     """
     w = points[..., 2]
     scale = np.max(np.abs(points[..., :2]), axis=-1)
@@ -96,6 +103,14 @@ def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
 
     ``p5``, ``p6`` (..., 3, 3): canonical images per view; ``inverse`` (..., 3, 3, 3): each
     view's ``A^-1``.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> views = random_problem(rng=0).views
+    >>> out = solve_kernel(np.concatenate([views, np.ones((3, 6, 1))], axis=-1)[None])
+    >>> cameras_from_points(out["points"].real, out["p5"], out["p6"], out["inverse"]).shape
+    (1, 3, 3, 3, 4)
     """
     points = points[..., :, None, :]                                  # (..., R, 1, 4)
     p5, p6 = p5[..., None, :, :], p6[..., None, :, :]                 # (..., 1, 3, 3)
@@ -113,6 +128,14 @@ def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
     Returns a dict of arrays: ``points`` (N, 3, 4) polished roots (complex), ``is_real``
     (N, 3), ``degenerate`` (N,), ``invariants`` (N, 3, 6), ``p5``, ``p6`` (N, 3, 3) and
     ``inverse`` (N, 3, 3, 3).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> views = random_problem(rng=0).views
+    >>> out = solve_kernel(np.concatenate([views, np.ones((3, 6, 1))], axis=-1)[None])
+    >>> out["points"].shape, out["is_real"].tolist(), out["degenerate"].tolist()
+    ((1, 3, 4), [[True, True, True]], [False])
     """
     with np.errstate(all="ignore"):  # degenerate problems are flagged, not warned about
         return _kernel(points, method, complex_roots, with_inverse)

@@ -26,6 +26,17 @@ def camera_scale(point, p5, p6):
 
     The least-squares value of ``(k s + g) x p6 = 0`` with ``C P = k s + g``; plain (not
     conjugated) products, so exact for complex roots too.  Broadcasts over leading axes.
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0)
+    >>> _, p5, p6, _ = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> k = camera_scale(space_canonical_point(problem.points), p5, p6)
+    >>> k.shape
+    (3,)
     """
     point, p5, p6 = (np.asarray(v) for v in (point, p5, p6))
     xyz, t = point[..., :3], point[..., 3:]
@@ -36,7 +47,20 @@ def camera_scale(point, p5, p6):
 
 
 def paper_camera_scales(invariants, p5, p6):
-    """The paper's two expressions for ``k^(j)`` (Sec. V-A), from ``(alpha, beta, gamma)``."""
+    """The paper's two expressions for ``k^(j)`` (Sec. V-A), from ``(alpha, beta, gamma)``.
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> problem = random_problem(rng=0)
+    >>> _, p5, p6, _ = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> P = space_canonical_point(problem.points)
+    >>> first, second = paper_camera_scales(P[:3] / P[3], p5[0], p6[0])
+    >>> bool(np.isclose(first, second) and np.isclose(first, camera_scale(P, p5[0], p6[0])))
+    True
+    """
     alpha, beta, gamma = invariants
     u5, v5, w5 = p5
     u6, v6, w6 = p6
@@ -46,7 +70,16 @@ def paper_camera_scales(invariants, p5, p6):
 
 
 def canonical_camera(k, p5) -> np.ndarray:
-    """``C^(j)`` (..., 3, 4) of Sec. V-A from ``k`` (...) and ``(u5, v5, w5)`` (..., 3)."""
+    """``C^(j)`` (..., 3, 4) of Sec. V-A from ``k`` (...) and ``(u5, v5, w5)`` (..., 3).
+
+    Examples
+    --------
+    >>> C = canonical_camera(2.0, [1.0, 1.0, 1.0])
+    >>> C.tolist()
+    [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]]
+    >>> (C @ np.ones(4)).tolist()                     # point 5 goes to k (u5, v5, w5)
+    [2.0, 2.0, 2.0]
+    """
     diagonal = np.asarray(p5) * np.asarray(k)[..., None] - 1      # c11, c22, c33
     camera = np.zeros(diagonal.shape[:-1] + (3, 4), dtype=diagonal.dtype)
     for m in range(3):
@@ -59,6 +92,12 @@ def pixel_camera(camera, inverse_collineation) -> np.ndarray:
     """The camera in the image's own coordinates, ``A^-1 C`` (..., 3, 4), unit Frobenius norm.
 
     ``inverse_collineation`` (..., 3, 3) is the Appendix's ``A^-1`` of the image.
+
+    Examples
+    --------
+    >>> P = pixel_camera(canonical_camera(2.0, [1.0, 1.0, 1.0]), 2 * np.eye(3))
+    >>> round(float(np.linalg.norm(P)), 12)
+    1.0
     """
     pixel = np.asarray(inverse_collineation) @ np.asarray(camera)
     return pixel / norm_last(pixel.reshape(pixel.shape[:-2] + (12,)))[..., None, None]

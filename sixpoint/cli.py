@@ -80,7 +80,15 @@ def _read_csv(path: pathlib.Path) -> np.ndarray:
 
 
 def read_views(path) -> np.ndarray:
-    """Read three views of six points (3, 6, 2|3) from a JSON or CSV file (see module doc)."""
+    """Read three views of six points (3, 6, 2|3) from a JSON or CSV file (see module doc).
+
+    Examples
+    --------
+    >>> import pathlib
+    >>> views = read_views(pathlib.Path(__file__).parents[1] / "data/examples/paper_points_views123.csv")
+    >>> views.shape
+    (3, 6, 2)
+    """
     path = pathlib.Path(path)
     if not path.is_file():
         raise InputError(f"{path}: no such file")

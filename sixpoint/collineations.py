@@ -34,6 +34,14 @@ def normalizing_similarity(points: np.ndarray) -> np.ndarray:
     """Similarity moving finite homogeneous ``points`` (n, d+1) to centroid 0, mean distance 1.
 
     Returns the (d+1, d+1) matrix.  Used for conditioning only.
+
+    Examples
+    --------
+    >>> S = normalizing_similarity(np.array([[0.0, 0, 1], [2, 0, 1], [0, 2, 1], [2, 2, 1]]))
+    >>> y = np.array([[0.0, 0, 1], [2, 2, 1]]) @ S.T
+    >>> np.round(y[:, :2], 6) + 0.0
+    array([[-0.707107, -0.707107],
+           [ 0.707107,  0.707107]])
     """
     euclid = points[:, :-1] / points[:, -1:]
     centroid = euclid.mean(axis=0)

@@ -17,13 +17,27 @@ __all__ = ["camera_centre", "epipole", "fundamental_matrix", "canonical_fundamen
 
 
 def skew(v) -> np.ndarray:
-    """The (3, 3) cross-product matrix ``[v]_x`` of a (3,) vector."""
+    """The (3, 3) cross-product matrix ``[v]_x`` of a (3,) vector.
+
+    Examples
+    --------
+    >>> skew([1.0, 2.0, 3.0]) @ np.array([4.0, 5.0, 6.0])
+    array([-3.,  6., -3.])
+    """
+    v = np.asarray(v)
     x, y, z = v
-    return np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]], dtype=np.result_type(v, float))
+    return np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]], dtype=np.result_type(v.dtype, float))
 
 
 def camera_centre(camera) -> np.ndarray:
-    """Homogeneous centre (4,) of a (3, 4) camera, its kernel, unit norm."""
+    """Homogeneous centre (4,) of a (3, 4) camera, its kernel, unit norm.
+
+    Examples
+    --------
+    >>> c = camera_centre(np.c_[np.eye(3), [-1.0, -2.0, -3.0]])
+    >>> np.round(c / c[3], 12) + 0.0
+    array([1., 2., 3., 1.])
+    """
     _, _, vt = np.linalg.svd(np.asarray(camera))
     centre = vt[-1]
     return centre * np.sign(centre[np.argmax(np.abs(centre))])
@@ -123,6 +137,12 @@ def canonical_fundamental_matrix(c_i, c_j) -> np.ndarray:
     The paper's closed form, with ``h_k = c_kk^(j) / c_kk^(i)``; ``x_j^T F x_i = 0`` holds for
     the canonical image coordinates (checked in the tests against
     :func:`fundamental_matrix`).
+
+    Examples
+    --------
+    >>> F = canonical_fundamental_matrix([1.0, 2.0, 3.0], [2.0, 3.0, 5.0])
+    >>> F.shape, bool(abs(np.linalg.det(F)) < 1e-12)
+    ((3, 3), True)
     """
     h1, h2, h3 = np.asarray(c_j) / np.asarray(c_i)
     return np.array([

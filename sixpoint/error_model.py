@@ -25,6 +25,14 @@ def invariant_jacobian(views, invariants, step=1e-5, method="p5") -> np.ndarray:
     """``d(alpha, beta, gamma) / d(image coordinates)``, shape (3, 36), for views (3, 6, 2).
 
     ``invariants`` (3,) picks the solution to differentiate (the closest root is followed).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=0)
+    >>> invariant_jacobian(problem.views, space_invariants(problem.points)).shape
+    (3, 36)
     """
     views = np.asarray(views, dtype=float)
     reference = np.asarray(invariants, dtype=float)
@@ -39,11 +47,32 @@ def invariant_jacobian(views, invariants, step=1e-5, method="p5") -> np.ndarray:
 
 
 def first_order_covariance(views, invariants, noise, method="p5") -> np.ndarray:
-    """Covariance (3, 3) of the invariants under uniform noise of +-``noise`` px."""
+    """Covariance (3, 3) of the invariants under uniform noise of +-``noise`` px.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=0)
+    >>> C = first_order_covariance(problem.views, space_invariants(problem.points), 1.0)
+    >>> C.shape, bool(np.allclose(C, C.T))
+    ((3, 3), True)
+    """
     J = invariant_jacobian(views, invariants, method=method)
     return J @ J.T * noise ** 2 / 3
 
 
 def first_order_sd(views, invariants, noise, method="p5") -> np.ndarray:
-    """Predicted standard deviations (3,) of ``(alpha, beta, gamma)`` at +-``noise`` px."""
+    """Predicted standard deviations (3,) of ``(alpha, beta, gamma)`` at +-``noise`` px.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=0)
+    >>> sd1 = first_order_sd(problem.views, space_invariants(problem.points), 1.0)
+    >>> sd2 = first_order_sd(problem.views, space_invariants(problem.points), 2.0)
+    >>> bool(np.allclose(sd2, 2 * sd1, rtol=1e-4))                 # linear in the noise
+    True
+    """
     return np.sqrt(np.diag(first_order_covariance(views, invariants, noise, method)))

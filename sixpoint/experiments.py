@@ -40,22 +40,47 @@ PAPER_SEED = 1995
 
 
 def paper_points() -> np.ndarray:
-    """The six points (6, 3) of Sec. VI-A.1, in cm, from ``data/six_points.csv``."""
+    """The six points (6, 3) of Sec. VI-A.1, in cm, from ``data/six_points.csv``.
+
+    Examples
+    --------
+    >>> paper_points()[5].tolist()
+    [0.0, 12.0, 12.0]
+    """
     return np.loadtxt(SIX_POINTS_FILE, delimiter=",", comments="#", skiprows=2)
 
 
 def ground_truth() -> np.ndarray:
-    """``(alpha, beta, gamma)`` of the paper's six points (3,)."""
+    """``(alpha, beta, gamma)`` of the paper's six points (3,).
+
+    Examples
+    --------
+    >>> np.round(ground_truth(), 6).tolist()
+    [0.526421, 1.880619, 0.745763]
+    """
     return np.array(space_invariants(paper_points()))
 
 
 def exact_views(cameras=None) -> np.ndarray:
-    """Noise-free images (9, 6, 2) of the six points through the rig."""
+    """Noise-free images (9, 6, 2) of the six points through the rig.
+
+    Examples
+    --------
+    >>> exact_views().shape
+    (9, 6, 2)
+    """
     return project(read_rig() if cameras is None else cameras, paper_points())
 
 
 def paper_noise(rng=PAPER_SEED, shape=(9, 6, 2)) -> np.ndarray:
-    """The "paper" protocol's unit draw ``U``, uniform in [-1, 1]; noise is ``k U``."""
+    """The "paper" protocol's unit draw ``U``, uniform in [-1, 1]; noise is ``k U``.
+
+    Examples
+    --------
+    >>> U = paper_noise()
+    >>> U.shape, bool(np.abs(U).max() <= 1)
+    ((9, 6, 2), True)
+    """
     return np.random.default_rng(rng).uniform(-1.0, 1.0, shape)
 
 

@@ -27,7 +27,19 @@ _COMPLEMENT = complement_of_ones()
 
 
 def linear_relative_invariants(invariants) -> np.ndarray:
-    """``I1 .. I6`` (6,) from the invariants (V, 6) of V >= 4 views, linearly (see above)."""
+    """``I1 .. I6`` (6,) from the invariants (V, 6) of V >= 4 views, linearly (see above).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=2, n_views=4)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> I = linear_relative_invariants(i)
+    >>> bool(np.allclose(I[[1, 3, 1]] / I[[5, 5, 2]], space_invariants(problem.points)))
+    True
+    """
     invariants = np.asarray(invariants, dtype=float)
     _, _, vt = np.linalg.svd(invariants @ _COMPLEMENT)
     n = _COMPLEMENT @ vt[-1]

@@ -55,6 +55,13 @@ def space_canonical_point(X) -> np.ndarray:
     ------
     DegenerateConfigurationError
         Four of points 1-5 coplanar, or two of the six points coincide.
+
+    Examples
+    --------
+    >>> from sixpoint.experiments import paper_points
+    >>> P = space_canonical_point(paper_points())
+    >>> [round(float(v), 6) for v in P[:3] / P[3]]
+    [0.526421, 1.880619, 0.745763]
     """
     points = as_points(X, "X", (3, 4), count=6)
     check_distinct(points, "X")
@@ -133,6 +140,12 @@ def image_basis_coordinates(x) -> tuple[np.ndarray, np.ndarray]:
     ------
     DegenerateConfigurationError
         Three of points 1-4 collinear, two points coincide, or a point at infinity.
+
+    Examples
+    --------
+    >>> p5, p6 = image_basis_coordinates([[0, 0], [1, 0], [0, 1], [1, 1], [2, 3], [5, 1]])
+    >>> p5.shape, bool(abs(np.linalg.norm(p6) - 1) < 1e-12)
+    ((3,), True)
     """
     _, p5, p6 = canonical_view(as_points(x, "x", (2, 3), count=6), "x")
     return p5, p6
@@ -140,7 +153,16 @@ def image_basis_coordinates(x) -> tuple[np.ndarray, np.ndarray]:
 
 def canonical_view(points: np.ndarray, name: str):
     """``(A, p5, p6)``: the plane collineation of homogeneous ``points`` (6, 3) and the unit-norm
-    canonical images of points 5 and 6; messages name ``name``."""
+    canonical images of points 5 and 6; messages name ``name``.
+
+    Examples
+    --------
+    >>> x = np.c_[[[0, 0], [1, 0], [0, 1], [1, 1], [2, 3], [5, 1]], np.ones(6)]
+    >>> A, p5, p6 = canonical_view(x, "x")
+    >>> q = A @ x[3]
+    >>> np.round(q / q[0], 12) + 0.0
+    array([1., 1., 1.])
+    """
     check_finite_points(points, name)
     check_distinct(points, name)
     collineation = plane_collineation_checked(points[:4], name)
@@ -153,6 +175,12 @@ def invariants_from_coordinates(p5, p6) -> np.ndarray:
     """Relative invariants ``i1 .. i6`` from ``(u5, v5, w5)`` and ``(u6, v6, w6)`` (Sec. III-E).
 
     Broadcasts over leading axes: ``p5`` and ``p6`` of shape (..., 3) give (..., 6).
+
+    Examples
+    --------
+    >>> i = invariants_from_coordinates([1.0, 2.0, 3.0], [4.0, 1.0, 2.0])
+    >>> i.tolist(), float(i.sum())
+    ([-2.0, 2.0, -1.0, -4.0, -4.0, 9.0], 0.0)
     """
     p5 = np.asarray(p5, dtype=float)
     p6 = np.asarray(p6, dtype=float)
@@ -225,7 +253,13 @@ def image_invariants(x) -> np.ndarray:
 
 
 def space_relative_invariants(point) -> np.ndarray:
-    """``I1 .. I6 = XY, XZ, XT, YZ, YT, ZT`` of a homogeneous point (..., 4) -> (..., 6)."""
+    """``I1 .. I6 = XY, XZ, XT, YZ, YT, ZT`` of a homogeneous point (..., 4) -> (..., 6).
+
+    Examples
+    --------
+    >>> space_relative_invariants([1.0, 2.0, 3.0, 4.0]).tolist()
+    [2.0, 3.0, 4.0, 6.0, 8.0, 12.0]
+    """
     X, Y, Z, T = np.moveaxis(np.asarray(point, dtype=float), -1, 0)
     return np.stack([X * Y, X * Z, X * T, Y * Z, Y * T, Z * T], axis=-1)
 
@@ -302,6 +336,13 @@ def point_from_relative_invariants(relative) -> np.ndarray:
     -------
     point : ndarray, shape (..., 4)
         Unit-norm, complex when ``relative`` is.
+
+    Examples
+    --------
+    >>> P = np.array([1.0, 2.0, 3.0, 4.0])
+    >>> Q = point_from_relative_invariants(space_relative_invariants(P))
+    >>> bool(np.allclose(Q / Q[0], P))
+    True
     """
     relative = np.asarray(relative)
     outer = np.zeros(relative.shape[:-1] + (4, 4), dtype=relative.dtype)

@@ -15,7 +15,19 @@ __all__ = ["equation_residuals", "polish_points"]
 
 
 def equation_residuals(points, invariants) -> np.ndarray:
-    """``F_j(P)`` for points (..., R, 4) and invariants (..., V, 6) -> (..., R, V)."""
+    """``F_j(P)`` for points (..., R, 4) and invariants (..., V, 6) -> (..., R, V).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> r = equation_residuals(space_canonical_point(problem.points)[None], i)
+    >>> r.shape, bool(np.abs(r).max() < 1e-12)
+    ((1, 3), True)
+    """
     X, Y, Z, T = (points[..., :, None, k] for k in range(4))          # (..., R, 1)
     i = [invariants[..., None, :, m] for m in range(6)]                # (..., 1, V)
     return i[0] * X * Y + i[1] * X * Z + i[2] * X * T + i[3] * Y * Z + i[4] * Y * T + i[5] * Z * T
@@ -35,6 +47,19 @@ def polish_points(points: np.ndarray, invariants: np.ndarray, iterations: int = 
     Each step is the minimum-norm solution of ``J d = F`` (``d = J^T (J J^T)^-1 F`` for three
     views, the pseudo-inverse for more), which moves the point across the equations and not
     along its own ray; a step is kept only where it lowers the residual.  Unit-norm points out.
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> P = space_canonical_point(problem.points)
+    >>> rough = P + 1e-6
+    >>> better = polish_points(rough[None], i)[0]
+    >>> bool(np.linalg.norm(better - P) < 1e-3 * np.linalg.norm(rough / np.linalg.norm(rough) - P))
+    True
     """
     points = points / norm_last(points, keepdims=True)
     residual = equation_residuals(points, invariants)

@@ -18,7 +18,15 @@ __all__ = ["reconstruct", "reprojection_errors", "check_cameras"]
 
 
 def check_cameras(cameras, name: str = "cameras", views: int | None = None) -> np.ndarray:
-    """Validate a (V, 3, 4) stack of finite rank-3 cameras."""
+    """Validate a (V, 3, 4) stack of finite rank-3 cameras.
+
+    Examples
+    --------
+    >>> check_cameras(np.ones((2, 3, 4)))
+    Traceback (most recent call last):
+    ...
+    ValueError: `cameras[0]` has rank below 3
+    """
     array = _as_real_array(cameras, name)
     if array.ndim != 3 or array.shape[1:] != (3, 4):
         raise ValueError(f"`{name}` must have shape (V, 3, 4), got {array.shape}")
@@ -91,7 +99,17 @@ def reconstruct(cameras, tracks) -> np.ndarray:
 
 
 def reprojection_errors(cameras, points, tracks) -> np.ndarray:
-    """Pixel distance (V, n) between ``tracks`` (V, n, 2) and the projected ``points`` (n, 4)."""
+    """Pixel distance (V, n) between ``tracks`` (V, n, 2) and the projected ``points`` (n, 4).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=10)
+    >>> X = np.c_[problem.points, np.ones(10)]
+    >>> e = reprojection_errors(problem.cameras, X, problem.views)
+    >>> e.shape, bool(e.max() < 1e-9)
+    ((3, 10), True)
+    """
     projected = np.einsum("vij,nj->vni", np.asarray(cameras), np.asarray(points))
     projected = projected[..., :2] / projected[..., 2:]
     return np.linalg.norm(projected - np.asarray(tracks)[..., :2], axis=-1)

@@ -26,7 +26,14 @@ RIG_CAMERAS = DATA_DIR / "rig" / "cameras.txt"
 
 
 def load_rig_parameters(path=RIG_PARAMETERS) -> dict:
-    """The rig parameters (a dict) from ``data/rig/parameters.json``."""
+    """The rig parameters (a dict) from ``data/rig/parameters.json``.
+
+    Examples
+    --------
+    >>> parameters = load_rig_parameters()
+    >>> parameters["image_size_px"], len(parameters["azimuth_steps_deg"])
+    (512, 8)
+    """
     return json.loads(pathlib.Path(path).read_text())
 
 
@@ -36,7 +43,13 @@ def _azimuths(parameters: dict) -> np.ndarray:
 
 
 def rig_centres(parameters: dict) -> np.ndarray:
-    """Camera centres (V, 3), cm."""
+    """Camera centres (V, 3), cm.
+
+    Examples
+    --------
+    >>> rig_centres(load_rig_parameters()).shape
+    (9, 3)
+    """
     azimuth = np.radians(_azimuths(parameters))
     elevation = np.radians(parameters["elevation_deg"])
     radius = parameters["radius_cm"]
@@ -47,7 +60,13 @@ def rig_centres(parameters: dict) -> np.ndarray:
 
 
 def nine_view_rig(parameters: dict | None = None) -> np.ndarray:
-    """The rig's cameras (V, 3, 4) from its parameters (default: the committed ones)."""
+    """The rig's cameras (V, 3, 4) from its parameters (default: the committed ones).
+
+    Examples
+    --------
+    >>> nine_view_rig().shape
+    (9, 3, 4)
+    """
     parameters = load_rig_parameters() if parameters is None else parameters
     f = parameters["focal_px"]
     u0, v0 = parameters["principal_point_px"]
@@ -71,5 +90,11 @@ def write_rig(path=RIG_CAMERAS) -> None:
 
 
 def read_rig(path=RIG_CAMERAS) -> np.ndarray:
-    """The committed cameras (V, 3, 4)."""
+    """The committed cameras (V, 3, 4).
+
+    Examples
+    --------
+    >>> bool(np.allclose(read_rig(), nine_view_rig()))
+    True
+    """
     return np.loadtxt(path, comments="#").reshape(-1, 3, 4)

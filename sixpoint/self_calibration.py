@@ -113,7 +113,16 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
 
 
 def reference_calibration(camera) -> np.ndarray:
-    """K (3, 3) of a given camera matrix (RQ decomposition, positive diagonal, K[2, 2] = 1)."""
+    """K (3, 3) of a given camera matrix (RQ decomposition, positive diagonal, K[2, 2] = 1).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> np.round(reference_calibration(random_problem(rng=0).cameras[0]), 6) + 0.0
+    array([[800.,   0., 256.],
+           [  0., 800., 256.],
+           [  0.,   0.,   1.]])
+    """
     from scipy.linalg import rq
     K, R = rq(np.asarray(camera, dtype=float)[:, :3])
     signs = np.diag(np.sign(np.diag(K)))
@@ -158,6 +167,12 @@ def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
 def metric_points(points, rectification) -> np.ndarray:
     """Upgrade projective points (n, 4) to the metric frame: ``X_m = H^-1 X`` (Euclidean
     (n, 3), up to one similarity), with ``H`` the ``rectification`` of :func:`self_calibrate`
-    (the metric cameras are ``P @ H``)."""
+    (the metric cameras are ``P @ H``).
+
+    Examples
+    --------
+    >>> metric_points([[1.0, 2.0, 3.0, 2.0]], np.eye(4)).tolist()
+    [[0.5, 1.0, 1.5]]
+    """
     metric = np.asarray(points, dtype=float) @ np.linalg.inv(rectification).T
     return metric[:, :3] / metric[:, 3:]

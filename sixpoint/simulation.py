@@ -23,12 +23,26 @@ class Problem:
 
 
 def intrinsics(focal: float = 800.0, size: int = 512) -> np.ndarray:
-    """A (3, 3) calibration matrix: square pixels, zero skew, principal point at the centre."""
+    """A (3, 3) calibration matrix: square pixels, zero skew, principal point at the centre.
+
+    Examples
+    --------
+    >>> intrinsics(1000.0, 640).tolist()
+    [[1000.0, 0.0, 320.0], [0.0, 1000.0, 320.0], [0.0, 0.0, 1.0]]
+    """
     return np.array([[focal, 0, size / 2], [0, focal, size / 2], [0, 0, 1.0]])
 
 
 def look_at_camera(centre, target, up=(0.0, 0.0, 1.0), calibration=None) -> np.ndarray:
-    """A (3, 4) camera at ``centre`` looking at ``target``, image y-axis down."""
+    """A (3, 4) camera at ``centre`` looking at ``target``, image y-axis down.
+
+    Examples
+    --------
+    >>> P = look_at_camera([0.0, -5.0, 0.0], [0.0, 0.0, 0.0])
+    >>> x = P @ np.array([0.0, 0.0, 0.0, 1.0])
+    >>> np.round(x[:2] / x[2], 9) + 0.0                 # the target is at the principal point
+    array([256., 256.])
+    """
     centre = np.asarray(centre, dtype=float)
     forward = np.asarray(target, dtype=float) - centre
     forward /= np.linalg.norm(forward)
@@ -43,7 +57,13 @@ def look_at_camera(centre, target, up=(0.0, 0.0, 1.0), calibration=None) -> np.n
 
 
 def project(cameras, points) -> np.ndarray:
-    """Pixels (V, n, 2) of points (n, 3) or homogeneous (n, 4) through cameras (V, 3, 4)."""
+    """Pixels (V, n, 2) of points (n, 3) or homogeneous (n, 4) through cameras (V, 3, 4).
+
+    Examples
+    --------
+    >>> project(np.eye(3, 4)[None], [[1.0, 2.0, 4.0]]).tolist()
+    [[[0.25, 0.5]]]
+    """
     points = np.asarray(points, dtype=float)
     if points.shape[-1] == 3:
         points = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1)

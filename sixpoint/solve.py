@@ -48,14 +48,29 @@ class Solution:
 
 
 def canonical_points(point) -> np.ndarray:
-    """The six points (6, 4) of the canonical frame, the sixth being ``point`` (4,)."""
+    """The six points (6, 4) of the canonical frame, the sixth being ``point`` (4,).
+
+    Examples
+    --------
+    >>> canonical_points([2.0, 3.0, 4.0, 1.0])[4:].tolist()
+    [[1.0, 1.0, 1.0, 1.0], [2.0, 3.0, 4.0, 1.0]]
+    """
     point = np.asarray(point)
     basis = np.vstack([np.eye(4), np.ones((1, 4))]).astype(point.dtype)
     return np.vstack([basis, point[None]])
 
 
 def view_invariants(views, name: str = "views"):
-    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6)."""
+    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> views = np.stack([np.c_[v, np.ones(6)] for v in random_problem(rng=0).views])
+    >>> collineations, p5, p6, invariants = view_invariants(views)
+    >>> collineations.shape, invariants.shape
+    ((3, 3, 3), (3, 6))
+    """
     canon = [canonical_view(view, f"{name}[{j}]") for j, view in enumerate(views)]
     collineations = np.array([c[0] for c in canon])
     p5 = np.array([c[1] for c in canon])

@@ -32,7 +32,16 @@ EXTRA_POINT = np.array([5.0, 9.0, 5.0])
 
 
 def seven_point_fundamental(x1, x2) -> list[np.ndarray]:
-    """All real fundamental matrices (unit norm, ``x2^T F x1 = 0``) of seven matches (7, 2)."""
+    """All real fundamental matrices (unit norm, ``x2^T F x1 = 0``) of seven matches (7, 2).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=7, n_views=2)
+    >>> matrices = seven_point_fundamental(*problem.views)
+    >>> 1 <= len(matrices) <= 3, matrices[0].shape
+    (True, (3, 3))
+    """
     h1, h2 = (np.c_[x, np.ones(7)] for x in (np.asarray(x1, float), np.asarray(x2, float)))
     T1, T2 = normalizing_similarity(h1), normalizing_similarity(h2)
     a, b = h1 @ T1.T, h2 @ T2.T
@@ -53,7 +62,15 @@ def seven_point_fundamental(x1, x2) -> list[np.ndarray]:
 
 
 def opencv_seven_point(x1, x2) -> list[np.ndarray]:
-    """The same through OpenCV's ``findFundamentalMat(..., cv2.FM_7POINT)`` (unit norm)."""
+    """The same through OpenCV's ``findFundamentalMat(..., cv2.FM_7POINT)`` (unit norm).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=7, n_views=2)
+    >>> len(opencv_seven_point(*problem.views)) == len(seven_point_fundamental(*problem.views))
+    True
+    """
     import cv2
     F, _ = cv2.findFundamentalMat(np.asarray(x1, np.float64), np.asarray(x2, np.float64),
                                   cv2.FM_7POINT)
@@ -64,7 +81,19 @@ def opencv_seven_point(x1, x2) -> list[np.ndarray]:
 
 
 def invariants_from_fundamental(F, x1, x2) -> np.ndarray:
-    """``(alpha, beta, gamma)`` of the first six matches, from F and canonical cameras."""
+    """``(alpha, beta, gamma)`` of the first six matches, from F and canonical cameras.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint import space_invariants
+    >>> problem = random_problem(rng=2, n_points=7, n_views=2)
+    >>> truth = np.array(space_invariants(problem.points[:6]))
+    >>> found = [invariants_from_fundamental(F, *problem.views)
+    ...          for F in seven_point_fundamental(*problem.views)]
+    >>> bool(min(np.linalg.norm(f - truth) for f in found) < 1e-6)
+    True
+    """
     _, _, vt = np.linalg.svd(F.T)
     epipole = vt[-1]                                    # F^T e' = 0
     cameras = np.array([np.eye(3, 4), np.c_[skew(epipole) @ F, epipole]])

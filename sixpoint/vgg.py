@@ -44,7 +44,18 @@ class VGGDataMissing(FileNotFoundError):
 
 
 def data_directory() -> pathlib.Path:
-    """The folder named by ``SIXPOINT_VGG_DATA``; :class:`VGGDataMissing` if unset or absent."""
+    """The folder named by ``SIXPOINT_VGG_DATA``; :class:`VGGDataMissing` if unset or absent.
+
+    Examples
+    --------
+    >>> import os
+    >>> saved = os.environ.pop("SIXPOINT_VGG_DATA", None)
+    >>> data_directory()
+    Traceback (most recent call last):
+    ...
+    sixpoint.vgg.VGGDataMissing: SIXPOINT_VGG_DATA is not set: point it at a folder holding the Oxford VGG sequences model_house/ and merton_college_I/ (see data/README.md)
+    >>> if saved is not None: os.environ["SIXPOINT_VGG_DATA"] = saved
+    """
     value = os.environ.get(ENVIRONMENT_VARIABLE)
     if not value:
         raise VGGDataMissing(
@@ -92,7 +103,16 @@ class Sequence:
 
 
 def read_matches(path) -> np.ndarray:
-    """An ``nview-corners`` file as an (M, V) int array, -1 for ``*``."""
+    """An ``nview-corners`` file as an (M, V) int array, -1 for ``*``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "nview-corners"
+    >>> _ = path.write_text("3 * 5" + chr(10) + "* 1 2" + chr(10))
+    >>> read_matches(path).tolist()
+    [[3, -1, 5], [-1, 1, 2]]
+    """
     rows = []
     for number, line in enumerate(pathlib.Path(path).read_text().splitlines(), start=1):
         fields = line.split()
@@ -133,6 +153,13 @@ def load_sequence(name: str, directory=None) -> Sequence:
         The folder is not configured, or lacks the sequence.
     ValueError
         Unknown ``name``, or a malformed file (the message names it and the line).
+
+    Examples
+    --------
+    >>> load_sequence("wooden_house", directory=".")
+    Traceback (most recent call last):
+    ...
+    ValueError: `name` must be one of ['merton_college_I', 'model_house'], got 'wooden_house'
     """
     if name not in SEQUENCES:
         raise ValueError(f"`name` must be one of {sorted(SEQUENCES)}, got {name!r}")

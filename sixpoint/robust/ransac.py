@@ -49,7 +49,15 @@ class RansacResult:
 
 
 def required_iterations(inlier_ratio: float, confidence: float, sample_size: int = 6) -> float:
-    """Samples needed to draw one all-inlier sample with probability ``confidence``."""
+    """Samples needed to draw one all-inlier sample with probability ``confidence``.
+
+    Examples
+    --------
+    >>> round(required_iterations(0.5, 0.99))
+    292
+    >>> required_iterations(1.0, 0.99)
+    1.0
+    """
     good = inlier_ratio ** sample_size
     if good <= 0:
         return np.inf

@@ -33,7 +33,14 @@ for _k, (_a, _b) in enumerate(((1, 4), (2, 3))):
 
 
 def complement_of_ones() -> np.ndarray:
-    """Orthonormal basis (6, 5) of the hyperplane orthogonal to ``(1, ..., 1)``."""
+    """Orthonormal basis (6, 5) of the hyperplane orthogonal to ``(1, ..., 1)``.
+
+    Examples
+    --------
+    >>> U = complement_of_ones()
+    >>> U.shape, bool(np.allclose(U.T @ U, np.eye(5))), bool(np.allclose(U.T @ np.ones(6), 0))
+    ((6, 5), True, True)
+    """
     q, _ = np.linalg.qr(np.column_stack([np.ones(6), np.eye(6)[:, :5]]))
     return q[:, 1:]
 
@@ -86,6 +93,16 @@ def pencil_cubic(invariants: np.ndarray):
 
     ``invariants`` : (..., 3, 6) -> coefficients (..., 4) of ``m1^3, m1^2 m2, m1 m2^2, m2^3``
     and the directions ``n1, n2`` as (..., 2, 6).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> cubic, directions = pencil_cubic(i)
+    >>> cubic.shape, directions.shape
+    ((4,), (2, 6))
     """
     shape = invariants.shape[:-2]
     reduced = (invariants.reshape(-1, 6) @ _COMPLEMENT).reshape(shape + (3, 5))
@@ -106,7 +123,19 @@ def pencil_cubic(invariants: np.ndarray):
 
 
 def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
-    """Points ``(X, Y, Z, T)`` (..., 3, 4) for the cubic's roots (..., 3, 2)."""
+    """Points ``(X, Y, Z, T)`` (..., 3, 4) for the cubic's roots (..., 3, 2).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> cubic, directions = pencil_cubic(i)
+    >>> pencil_points(homogeneous_cubic_roots(cubic)[0], directions).shape
+    (3, 4)
+    """
     q = roots[..., :, 0, None] * directions[..., None, 0, :] \
         + roots[..., :, 1, None] * directions[..., None, 1, :]           # (..., 3, 6)
     quadric = np.stack(_quadric_forms(q, q), axis=-1)                     # Q_k(q)
@@ -118,6 +147,21 @@ def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
 
 
 def route(invariants: np.ndarray):
-    """``(cubic coefficients (..., 4), back-substitution)`` of this route for (..., 3, 6)."""
+    """``(cubic coefficients (..., 4), back-substitution)`` of this route for (..., 3, 6).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> cubic, back = route(i)
+    >>> points = back(homogeneous_cubic_roots(cubic)[0])
+    >>> truth = space_canonical_point(problem.points)
+    >>> bool(min(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real), 1) < 1e-8)
+    True
+    """
     cubic, directions = pencil_cubic(invariants)
     return cubic, lambda roots: pencil_points(roots, directions)

@@ -33,6 +33,12 @@ def resultant_coefficients(ia, ib) -> np.ndarray:
 
     ``ia``, ``ib`` : (..., 6) invariants of two images -> (..., 7), coefficients of
     ``X^2Y, XY^2, XYT, X^2T, XT^2, Y^2T, YT^2``; they sum to zero.
+
+    Examples
+    --------
+    >>> e = resultant_coefficients(np.arange(6.0) - 2.5, np.array([1.0, -2, 3, -4, 5, -3]))
+    >>> e.shape, bool(abs(e.sum()) < 1e-12)
+    ((7,), True)
     """
     ia = np.moveaxis(np.asarray(ia), -1, 0)
     ib = np.moveaxis(np.asarray(ib), -1, 0)
@@ -47,7 +53,14 @@ def resultant_coefficients(ia, ib) -> np.ndarray:
 
 
 def h_coefficients(e_1, e_2) -> tuple[np.ndarray, np.ndarray]:
-    """``(c1 .. c4)`` and ``(d1 .. d3)`` of H (eq. 10) from ``e^(1)``, ``e^(2)`` (..., 7)."""
+    """``(c1 .. c4)`` and ``(d1 .. d3)`` of H (eq. 10) from ``e^(1)``, ``e^(2)`` (..., 7).
+
+    Examples
+    --------
+    >>> c, d = h_coefficients(np.arange(7.0), np.ones(7))
+    >>> c.shape, d.shape
+    ((4,), (3,))
+    """
     e1 = np.moveaxis(np.asarray(e_1), -1, 0)  # e1[k] is e_{k+1}^(1)
     e2 = np.moveaxis(np.asarray(e_2), -1, 0)  # e2[k] is e_{k+1}^(2)
     c = np.stack([
@@ -65,7 +78,13 @@ def h_coefficients(e_1, e_2) -> tuple[np.ndarray, np.ndarray]:
 
 
 def parasite_coefficients(i) -> np.ndarray:
-    """``b1 .. b3`` of the parasite quadratic of the common image (corrected, see above)."""
+    """``b1 .. b3`` of the parasite quadratic of the common image (corrected, see above).
+
+    Examples
+    --------
+    >>> parasite_coefficients([1.0, 2.0, 3.0, 4.0, 5.0, -15.0]).tolist()
+    [2.0, -17.0, -75.0]
+    """
     i1, i2, i3, i4, i5, i6 = np.moveaxis(np.asarray(i), -1, 0)
     return np.stack([i1 * i2, i1 * i6 + i2 * i5 - i3 * i4, i5 * i6], axis=-1)
 
@@ -81,6 +100,20 @@ def route(invariants: np.ndarray):
 
     ``invariants`` : (..., 3, 6).  The back-substitution maps roots ``(X, T)`` (..., 3, 2) to
     points ``(X, Y, Z, T)`` (..., 3, 4) by (10) and (4)-(6).
+
+    Examples
+    --------
+    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
+    >>> from sixpoint.invariants import space_canonical_point
+    >>> problem = random_problem(rng=0)
+    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> cubic, back = route(i)
+    >>> points = back(homogeneous_cubic_roots(cubic)[0])
+    >>> truth = space_canonical_point(problem.points)
+    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real) < 1e-6)
+    True
     """
     i_1, i_2, i_3 = (invariants[..., j, :] for j in range(3))
     a = cubic_coefficients(i_1[..., :5], i_2[..., :5], i_3[..., :5])
