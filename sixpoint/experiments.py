@@ -85,7 +85,16 @@ def paper_noise(rng=PAPER_SEED, shape=(9, 6, 2)) -> np.ndarray:
 
 
 def closest_solution(solutions, truth):
-    """``(invariants, n_real)`` of the real solution closest to ``truth``; NaNs if none."""
+    """``(invariants, n_real)`` of the real solution closest to ``truth``; NaNs if none.
+
+    Examples
+    --------
+    >>> from sixpoint import solve_three_views
+    >>> views = exact_views()[:3]
+    >>> invariants, count = closest_solution(solve_three_views(views), ground_truth())
+    >>> np.round(invariants, 6).tolist(), count
+    ([0.526421, 1.880619, 0.745763], 3)
+    """
     if not solutions:
         return np.full(3, np.nan), 0
     best = min(solutions, key=lambda s: np.linalg.norm(s.invariants - truth))
@@ -93,7 +102,14 @@ def closest_solution(solutions, truth):
 
 
 def solve_closest(views, truth, method="p5"):
-    """:func:`closest_solution` of :func:`solve_three_views`; degenerate draws give NaNs, 0."""
+    """:func:`closest_solution` of :func:`solve_three_views`; degenerate draws give NaNs, 0.
+
+    Examples
+    --------
+    >>> invariants, count = solve_closest(exact_views()[:3], ground_truth())
+    >>> np.round(invariants, 6).tolist(), count
+    ([0.526421, 1.880619, 0.745763], 3)
+    """
     try:
         return closest_solution(solve_three_views(views, method=method), truth)
     except DegenerateConfigurationError:
@@ -115,6 +131,12 @@ def table_one(noise=1.5, draw=None, views=None, triplets=TABLE_I_TRIPLETS) -> pd
 
     Columns alpha, d1, beta, d2, gamma, d3, unique, n_real; rows the triplets, then mean,
     sigma (sample, ddof=1), sigma/mean and ground truth.
+
+    Examples
+    --------
+    >>> table = table_one(noise=0.0)
+    >>> table.index[-1], bool(np.allclose(table.iloc[:7]["alpha"].astype(float), ground_truth()[0]))
+    ('ground truth', True)
     """
     truth = ground_truth()
     noisy = _paper_protocol_views(noise, draw, views)
@@ -134,7 +156,14 @@ def table_one(noise=1.5, draw=None, views=None, triplets=TABLE_I_TRIPLETS) -> pd
 
 
 def table_two(noise=1.5, draw=None, views=None, triplets=TABLE_II_TRIPLETS) -> pd.DataFrame:
-    """Table II: every real solution for each triplet; ``closest`` marks the reported one."""
+    """Table II: every real solution for each triplet; ``closest`` marks the reported one.
+
+    Examples
+    --------
+    >>> table = table_two(noise=0.0, triplets=((4, 5, 6),))
+    >>> int(table["closest"].sum()), table.columns.tolist()[:4]
+    (1, ['triplet', 'alpha', 'beta', 'gamma'])
+    """
     truth = ground_truth()
     noisy = _paper_protocol_views(noise, draw, views)
     records = []
@@ -151,7 +180,14 @@ def table_two(noise=1.5, draw=None, views=None, triplets=TABLE_II_TRIPLETS) -> p
 
 
 def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataFrame:
-    """Tables III-V, "paper" protocol: one draw scaled by each level; ``d_i`` from the truth."""
+    """Tables III-V, "paper" protocol: one draw scaled by each level; ``d_i`` from the truth.
+
+    Examples
+    --------
+    >>> table = noise_table((1, 2, 3), levels=(0.0, 0.5))
+    >>> table["noise"].tolist(), bool(abs(table.loc[0, "d1"]) < 1e-9)
+    ([0.0, 0.5], True)
+    """
     truth = ground_truth()
     exact = (exact_views() if views is None else views)[[v - 1 for v in triplet]]
     unit = (paper_noise() if draw is None else draw)[[v - 1 for v in triplet]]
@@ -166,7 +202,16 @@ def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataF
 
 
 def closest_in_batch(result, truth):
-    """Closest real invariants (N, 3) and counts (N,) from a :class:`BatchSolutions`."""
+    """Closest real invariants (N, 3) and counts (N,) from a :class:`BatchSolutions`.
+
+    Examples
+    --------
+    >>> from sixpoint import solve_three_views_batch
+    >>> result = solve_three_views_batch(exact_views()[None, :3])
+    >>> invariants, counts = closest_in_batch(result, ground_truth())
+    >>> np.round(invariants, 6).tolist(), counts.tolist()
+    ([[0.526421, 1.880619, 0.745763]], [3])
+    """
     distance = np.linalg.norm(result.invariants - np.asarray(truth), axis=-1)   # (N, 3)
     distance = np.where(np.isnan(distance), np.inf, distance)
     best = np.argmin(distance, axis=-1)
@@ -179,6 +224,12 @@ def monte_carlo(views, truth, noise, draws, rng, method="p5"):
 
     All draws are solved at once by :func:`sixpoint.solve_three_views_batch`; degenerate
     draws give NaN and count 0.
+
+    Examples
+    --------
+    >>> invariants, counts = monte_carlo(exact_views()[:3], ground_truth(), 0.5, 20, rng=0)
+    >>> invariants.shape, counts.shape
+    ((20, 3), (20,))
     """
     rng = np.random.default_rng(rng)
     views = np.asarray(views, dtype=float)
@@ -192,6 +243,12 @@ def monte_carlo_table(triplet, levels=NOISE_LEVELS, draws=1000, rng=0) -> pd.Dat
     Columns per invariant ``x``: ``x_mean``, ``x_sd``, ``x_p05``, ``x_p50``, ``x_p95`` of the
     closest solution; ``unique_share`` the share of draws with one real solution, and
     ``found_share`` the share whose closest solution is within 10 % (relative) of the truth.
+
+    Examples
+    --------
+    >>> table = monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=0)
+    >>> len(table), "alpha_p50" in table and "unique_share" in table
+    (1, True)
     """
     truth = ground_truth()
     views = exact_views()[[v - 1 for v in triplet]]
@@ -215,7 +272,13 @@ def monte_carlo_table(triplet, levels=NOISE_LEVELS, draws=1000, rng=0) -> pd.Dat
 
 def triplet_spread_deg(triplet, parameters=None) -> float:
     """Camera distance of a triplet: the largest angle (deg) between two of its centres,
-    seen from the rig's target."""
+    seen from the rig's target.
+
+    Examples
+    --------
+    >>> round(triplet_spread_deg((1, 2, 3)), 1), round(triplet_spread_deg((7, 8, 9)), 1)
+    (20.7, 16.9)
+    """
     parameters = load_rig_parameters() if parameters is None else parameters
     rays = rig_centres(parameters)[[v - 1 for v in triplet]] - np.asarray(parameters["target_cm"])
     rays /= np.linalg.norm(rays, axis=1, keepdims=True)
@@ -229,6 +292,12 @@ def distance_study(noise=1.5, draws=100, rng=0, progress=None) -> pd.DataFrame:
     One row per triplet: ``spread_deg``, the median relative error of the closest solution
     over ``draws`` Monte Carlo draws at +-``noise`` px, and the share of unique solutions.
     ``progress``: optional wrapper of the loop over triplets (e.g. a progress bar).
+
+    Examples
+    --------
+    >>> study = distance_study(draws=2, rng=0)
+    >>> len(study), study.columns.tolist()
+    (84, ['triplet', 'spread_deg', 'median_rel_error', 'unique_share'])
     """
     truth = ground_truth()
     views = exact_views()

@@ -13,7 +13,13 @@ PAPER_DIR = DATA_DIR / "paper"
 
 
 def load_paper_table(number: int) -> pd.DataFrame:
-    """Table ``number`` (1-5) as printed in the paper."""
+    """Table ``number`` (1-5) as printed in the paper.
+
+    Examples
+    --------
+    >>> load_paper_table(3)["noise"].tolist()
+    [0.5, 1.5, 2.5, 3.5, 4.5, 5.5]
+    """
     return pd.read_csv(PAPER_DIR / f"table{number}.csv", comment="#")
 
 
@@ -21,7 +27,14 @@ def printed_difference_check(number: int) -> pd.DataFrame:
     """Recompute each printed ``d_i`` from the printed values, against the table's mean and
     against the printed ground truth; ``matches`` says which reference reproduces it (to the
     printed precision, 2 significant digits), ``sign_flipped`` flags an entry that matches
-    only with the opposite sign."""
+    only with the opposite sign.
+
+    Examples
+    --------
+    >>> check = printed_difference_check(5)
+    >>> check.loc[check["sign_flipped"], ["row", "d", "printed"]].values.tolist()
+    [[5.5, 'd1', 0.025]]
+    """
     table = load_paper_table(number)
     truth = load_paper_table(1).set_index("row").loc["ground truth", ["alpha", "beta", "gamma"]]
     data = table[pd.to_numeric(table["d1"], errors="coerce").notna()]
@@ -49,6 +62,12 @@ def scaling_fit(noise, deviation) -> dict:
 
     Fits ``d = a k`` and ``d = a k + b k^2`` (through the origin, as ``k U`` scaling implies)
     and returns the coefficients of determination and the share of sign changes along k.
+
+    Examples
+    --------
+    >>> fit = scaling_fit([0.5, 1.5, 2.5], [0.01, 0.03, 0.05])
+    >>> round(fit["r2_linear"], 12), fit["sign_changes"]
+    (1.0, 0)
     """
     k = np.asarray(noise, dtype=float)
     d = np.asarray(deviation, dtype=float)

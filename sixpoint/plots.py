@@ -17,7 +17,13 @@ NAMES = ("alpha", "beta", "gamma")
 
 
 def plot_rig(parameters=None):
-    """The nine camera centres, their viewing directions and the six points, in 3-D."""
+    """The nine camera centres, their viewing directions and the six points, in 3-D.
+
+    Examples
+    --------
+    >>> plot_rig().axes[0].get_title()
+    'Simulated nine-view rig and the six points'
+    """
     parameters = load_rig_parameters() if parameters is None else parameters
     centres = rig_centres(parameters)
     target = np.asarray(parameters["target_cm"])
@@ -38,7 +44,17 @@ def plot_rig(parameters=None):
 
 def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
     """Error of each invariant against noise for each triplet: the paper's printed values,
-    our "paper"-protocol row, and the Monte Carlo 5-95 % band and median."""
+    our "paper"-protocol row, and the Monte Carlo 5-95 % band and median.
+
+    Examples
+    --------
+    >>> from sixpoint.experiments import noise_table, monte_carlo_table
+    >>> from sixpoint.paper_tables import load_paper_table
+    >>> ours = {"1,2,3": noise_table((1, 2, 3), levels=(0.5, 1.5))}
+    >>> mc = {"1,2,3": monte_carlo_table((1, 2, 3), levels=(0.5, 1.5), draws=10)}
+    >>> len(plot_noise_sweep(ours, {"1,2,3": load_paper_table(3)}, mc).axes)
+    3
+    """
     truth = ground_truth()
     figure, axes = plt.subplots(3, len(ours), figsize=(4 * len(ours), 8), sharex=True,
                                 squeeze=False)
@@ -63,7 +79,15 @@ def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
 
 
 def plot_unique_share(monte_carlo: dict):
-    """Share of draws with a unique real solution against noise, per triplet."""
+    """Share of draws with a unique real solution against noise, per triplet.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> figure = plot_unique_share({"1,2,3": pd.DataFrame({"noise": [0.5, 1.5], "unique_share": [0.1, 0.2]})})
+    >>> figure.axes[0].get_ylabel()
+    'share with one real solution'
+    """
     figure, ax = plt.subplots(figsize=(5, 3.5))
     for label, mc in monte_carlo.items():
         ax.plot(mc["noise"], mc["unique_share"], "o-", label=f"{{{label}}}")
@@ -75,7 +99,15 @@ def plot_unique_share(monte_carlo: dict):
 
 
 def plot_distance(study):
-    """Median relative error against the triplet's camera spread, all 84 triplets."""
+    """Median relative error against the triplet's camera spread, all 84 triplets.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> study = pd.DataFrame({"spread_deg": [10, 20], "median_rel_error": [0.1, 0.05], "unique_share": [0, 1]})
+    >>> plot_distance(study).axes[0].get_yscale()
+    'log'
+    """
     figure, ax = plt.subplots(figsize=(5, 3.5))
     sc = ax.scatter(study["spread_deg"], study["median_rel_error"], c=study["unique_share"],
                     cmap="viridis", vmin=0, vmax=1)

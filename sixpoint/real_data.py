@@ -38,7 +38,15 @@ def _unit_rows(points):
 def conditioning(points3d, images) -> float:
     """Worst-case conditioning of a five-point basis: the smallest of the normalised 4-point
     determinants of the 3-D points (non-coplanarity) and of the 3-point determinants of image
-    points 1-4 in every view (non-collinearity).  Larger is better; 0 is degenerate."""
+    points 1-4 in every view (non-collinearity).  Larger is better; 0 is degenerate.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0)
+    >>> bool(0 < conditioning(problem.points[:5], problem.views[:, :5]) < 1)
+    True
+    """
     space = _unit_rows(points3d)
     values = [abs(np.linalg.det(space[list(q)])) for q in itertools.combinations(range(5), 4)]
     for image in images:
@@ -53,6 +61,13 @@ def choose_reference_points(sequence, views, samples=4000, rng=0) -> np.ndarray:
     The rule: among ``samples`` seeded random 5-subsets of the points seen in all three views,
     the one with the largest :func:`conditioning` -- the paper's remark that the choice of basis
     matters, made explicit.  Near-coplanar or near-collinear bases blow up every invariant.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30)
+    >>> reference = choose_reference_points(sequence, (0, 1, 2), samples=50)
+    >>> len(set(reference.tolist()))
+    5
     """
     rng = np.random.default_rng(rng)
     seen = sequence.seen_in(views)
@@ -70,6 +85,13 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
 
     Columns: ``sixth`` (point index), known ``alpha, beta, gamma`` from the given 3-D points,
     ``computed_*`` (the closest real solution), ``unique``, ``n_real`` and ``rel_error``.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=12, noise=0.0)
+    >>> table = table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4])
+    >>> len(table), bool(table["rel_error"].max() < 1e-8)
+    (7, True)
     """
     reference = list(reference)
     others = [p for p in sequence.seen_in(views) if p not in reference]
@@ -94,7 +116,15 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
 
 
 def summarize(table: pd.DataFrame) -> dict:
-    """Median relative error, share within 10 % and 1 %, share unique, number of sets."""
+    """Median relative error, share within 10 % and 1 %, share unique, number of sets.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=12, noise=0.0)
+    >>> summary = summarize(table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4]))
+    >>> summary["sets"], summary["within_1pct"]
+    (7, 1.0)
+    """
     error = table["rel_error"].to_numpy()
     return {"sets": len(table), "median_rel_error": float(np.nanmedian(error)),
             "within_10pct": float(np.mean(error < 0.1)), "within_1pct": float(np.mean(error < 0.01)),
@@ -119,6 +149,13 @@ def reconstruction_study(sequence, views, reference, sixth) -> dict:
     (with more than six points the solution is unique in practice, as the paper notes).
     Returns the reprojection errors (V, n) px, the 3-D errors (n,) in the data's units, the
     rectified points (n, 3), the given points (n, 3) and the number of real solutions.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30, noise=0.0)
+    >>> study = reconstruction_study(sequence, (0, 1, 2), [0, 1, 2, 3, 4], 5)
+    >>> bool(np.median(study["error_3d"]) < 1e-8), study["rectified"].shape
+    (True, (30, 3))
     """
     six = list(reference) + [int(sixth)]
     solutions = solve_three_views(sequence.tracks(views, six))
@@ -146,7 +183,15 @@ def _symmetric_epipolar_distance(F, xi, xj):
 
 def epipolar_study(sequence, views, reference, sixth) -> pd.DataFrame:
     """Sec. V-C: F of every pair of ``views`` from the six-point cameras, against F of the given
-    cameras: median symmetric epipolar distance (px) of all points seen in both views."""
+    cameras: median symmetric epipolar distance (px) of all points seen in both views.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30, noise=0.0)
+    >>> table = epipolar_study(sequence, (0, 1, 2), [0, 1, 2, 3, 4], 5)
+    >>> table["pair"].tolist(), bool(table["six_point_F_px"].max() < 1e-6)
+    (['0,1', '0,2', '1,2'], True)
+    """
     six = list(reference) + [int(sixth)]
     indices = sequence.seen_in(views)
     _, solution, _ = _best_solution(solve_three_views(sequence.tracks(views, six)),
@@ -167,7 +212,15 @@ def epipolar_study(sequence, views, reference, sixth) -> pd.DataFrame:
 def model_check(sequence, view, reference, trials=2000, rng=0) -> pd.DataFrame:
     """Relation (3) as a model check in one image (Sec. III-E): |residual| for the true
     correspondences of every six-point set ``reference + [p]``, and for the same model matched
-    to random image corners."""
+    to random image corners.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30, noise=0.0)
+    >>> check = model_check(sequence, 0, [0, 1, 2, 3, 4], trials=20)
+    >>> bool(check.loc[check.kind == "true", "residual"].max() < 1e-9)
+    True
+    """
     rng = np.random.default_rng(rng)
     reference = list(reference)
     seen = sequence.seen_in([view])
@@ -199,6 +252,14 @@ def choose_sixth_point(sequence, views, reference) -> tuple[int, float]:
     six-point solution reprojects all points seen in ``views`` best (median, px).
 
     Returns ``(point index, median reprojection error)``.  No 3-D ground truth is used.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30, noise=0.0)
+    >>> reference = choose_reference_points(sequence, (0, 1, 2), samples=50)
+    >>> sixth, error = choose_sixth_point(sequence, (0, 1, 2), reference)
+    >>> sixth not in reference, bool(error < 1e-6)
+    (True, True)
     """
     reference = list(reference)
     tracks = sequence.tracks(views)
@@ -220,7 +281,14 @@ def choose_sixth_point(sequence, views, reference) -> tuple[int, float]:
 def simulated_sequence(n_points=200, noise=0.5, rng=0, distance=6.0):
     """A :class:`sixpoint.vgg.Sequence` of three random cameras and ``n_points`` points (exact
     3-D points and cameras, images with uniform +-``noise`` px), for running the real-data
-    studies on data with a known truth."""
+    studies on data with a known truth.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=20)
+    >>> sequence.cameras.shape, len(sequence.seen_in([0, 1, 2]))
+    ((3, 3, 4), 20)
+    """
     from .simulation import random_problem
     from .vgg import Sequence
     generator = np.random.default_rng(rng)

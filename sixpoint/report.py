@@ -11,7 +11,13 @@ PACKAGES = ("sixpoint", "numpy", "scipy", "sympy", "pandas", "matplotlib")
 
 
 def version_record(packages=PACKAGES) -> None:
-    """Print the versions a notebook ran with (Python as major.minor)."""
+    """Print the versions a notebook ran with (Python as major.minor).
+
+    Examples
+    --------
+    >>> version_record(("numpy",))  # doctest: +ELLIPSIS
+    python 3... numpy ...
+    """
     versions = {"python": ".".join(platform.python_version_tuple()[:2])}
     for name in packages:
         try:

@@ -12,7 +12,13 @@ __all__ = ["TABLES", "progress_bar", "reproduce"]
 
 
 def progress_bar(iterable, label: str, enabled: bool = True):
-    """Yield from ``iterable``, drawing a text progress bar on stderr."""
+    """Yield from ``iterable``, drawing a text progress bar on stderr.
+
+    Examples
+    --------
+    >>> list(progress_bar(range(3), "counting", enabled=False))
+    [0, 1, 2]
+    """
     items = list(iterable)
     for k, item in enumerate(items, start=1):
         if enabled:
@@ -94,7 +100,18 @@ TABLES = {
 
 
 def reproduce(names, progress: bool = True) -> None:
-    """Regenerate the named tables (keys of :data:`TABLES`), with progress bars on stderr."""
+    """Regenerate the named tables (keys of :data:`TABLES`), with progress bars on stderr.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import sixpoint.report as report
+    >>> saved, report.FIGURES_DIR = report.FIGURES_DIR, pathlib.Path(tempfile.mkdtemp())
+    >>> reproduce(["III"], progress=False)
+    >>> sorted(p.name for p in report.FIGURES_DIR.iterdir())
+    ['table3_ours.csv', 'table3_ours.md']
+    >>> report.FIGURES_DIR = saved
+    """
     enabled = progress
     bar = lambda iterable, label: progress_bar(iterable, label, enabled)
     for name in names:

@@ -85,7 +85,16 @@ def format_rig(cameras: np.ndarray) -> str:
 
 
 def write_rig(path=RIG_CAMERAS) -> None:
-    """Regenerate ``data/rig/cameras.txt`` from the parameters."""
+    """Regenerate ``data/rig/cameras.txt`` from the parameters.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "cameras.txt"
+    >>> write_rig(path)
+    >>> path.read_text() == RIG_CAMERAS.read_text()
+    True
+    """
     pathlib.Path(path).write_text(format_rig(nine_view_rig()))
 
 

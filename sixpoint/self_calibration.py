@@ -133,7 +133,13 @@ def reference_calibration(camera) -> np.ndarray:
 def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
     """Median relative focal-length error of :func:`self_calibrate` on random generic problems
     (six points, three cameras, focal 800 px, principal point known), against uniform noise;
-    the solution closest to the truth is used."""
+    the solution closest to the truth is used.
+
+    Examples
+    --------
+    >>> noise_study(levels=(0.0,), problems=3).loc[0, "within_5pct"]
+    np.float64(1.0)
+    """
     import pandas as pd
 
     from .invariants import space_invariants

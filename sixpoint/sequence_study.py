@@ -45,7 +45,13 @@ def sequence_azimuths(rng=24) -> np.ndarray:
 
 
 def sequence_cameras(rng=24) -> np.ndarray:
-    """The 24 cameras (24, 3, 4) of the simulated sequence."""
+    """The 24 cameras (24, 3, 4) of the simulated sequence.
+
+    Examples
+    --------
+    >>> sequence_cameras().shape
+    (24, 3, 4)
+    """
     target = CUBE_CORNERS.mean(axis=0)
     azimuth = np.radians(sequence_azimuths(rng) - 90.0)
     elevation = np.radians(25.0)
@@ -56,7 +62,14 @@ def sequence_cameras(rng=24) -> np.ndarray:
 
 
 def sequence_views(rng=24) -> np.ndarray:
-    """Exact images (24, 6, 2) of the six corners."""
+    """Exact images (24, 6, 2) of the six corners.
+
+    Examples
+    --------
+    >>> views = sequence_views()
+    >>> views.shape, bool(views.min() > 0 and views.max() < 512)
+    ((24, 6, 2), True)
+    """
     return project(sequence_cameras(rng), CUBE_CORNERS)
 
 
@@ -66,6 +79,12 @@ def table_six(noise=1.0, draws=200, rng=6) -> pd.DataFrame:
 
     ``camera_distance`` is the mean azimuth step between the triplet's consecutive views
     (deg), the paper's "camera dist." (about one degree per view).
+
+    Examples
+    --------
+    >>> table = table_six(noise=0.0, draws=2)
+    >>> len(table), bool(np.allclose(table["alpha"], table["alpha"][0]))
+    (13, True)
     """
     truth = np.array(space_invariants(CUBE_CORNERS))
     exact = sequence_views()

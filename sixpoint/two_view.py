@@ -117,6 +117,12 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
     (OpenCV); the paired share of draws in which three views beat two views and its two-sided
     sign-test p-value; and how far apart the numpy and OpenCV routes' closest invariants are
     (median relative difference, share below 1e-6).
+
+    Examples
+    --------
+    >>> table = two_view_comparison(levels=(0.0,), draws=3)
+    >>> float(table.loc[0, "three_views_median_rel_error"]) < 1e-9
+    True
     """
     truth = ground_truth()
     points7 = np.vstack([paper_points(), EXTRA_POINT])

@@ -37,3 +37,27 @@ def test_public_api_documented_with_examples(name):
         assert ">>>" in doc
     else:
         assert doc, f"{name} has no docstring"
+
+
+def _module_functions():
+    import importlib
+    import pkgutil
+    skip = ("__main__", "derive_cubic_coefficients", "cubic_coefficients", "_validation")
+    for info in pkgutil.walk_packages(sixpoint.__path__, "sixpoint."):
+        if info.name.split(".")[-1] in skip:
+            continue
+        module = importlib.import_module(info.name)
+        for name in getattr(module, "__all__", []):
+            obj = getattr(module, name)
+            if inspect.isfunction(obj) and obj.__module__ == module.__name__:
+                yield f"{info.name}.{name}", obj
+
+
+UNDOCUMENTED_BY_EXAMPLE = {"sixpoint.cli.main"}  # documented by the module docstring and README
+
+
+@pytest.mark.parametrize("name, function", list(_module_functions()), ids=lambda x: x if isinstance(x, str) else "")
+def test_every_module_function_has_a_runnable_example(name, function):
+    if name in UNDOCUMENTED_BY_EXAMPLE:
+        pytest.skip("documented elsewhere")
+    assert ">>>" in (function.__doc__ or ""), f"{name} has no Examples section"

@@ -22,6 +22,13 @@ def robust_fit(sequence, views, threshold=1.0, rng=0):
     """RANSAC then bundle adjustment of the inliers, for all points seen in ``views``.
 
     Returns ``(tracks, RansacResult, BundleResult)``.
+
+    Examples
+    --------
+    >>> from sixpoint.real_data import simulated_sequence
+    >>> tracks, found, refined = robust_fit(simulated_sequence(n_points=30), (0, 1, 2), threshold=2.0)
+    >>> tracks.shape, bool(refined.rms_after < 1.0)
+    ((3, 30, 2), True)
     """
     tracks = sequence.tracks(views)
     found = ransac_three_views(tracks, threshold=threshold, rng=rng)
@@ -37,6 +44,15 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
     The six points of each set are triangulated with the refined cameras (inliers or not).
     ``fit``: a :func:`robust_fit` result to reuse (else one is made with ``threshold``, ``rng``).
     Returns ``(summary dict, per-set DataFrame)``.
+
+    Examples
+    --------
+    >>> from sixpoint.real_data import simulated_sequence, table_seven
+    >>> sequence = simulated_sequence(n_points=30, noise=0.2)
+    >>> table = table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4])
+    >>> summary, per_set = robust_invariants_table(sequence, (0, 1, 2), table, threshold=2.0)
+    >>> summary["sets"], bool(summary["rms_after_px"] < 0.3)
+    (25, True)
     """
     indices = sequence.seen_in(views)
     tracks, found, refined = robust_fit(sequence, views, threshold, rng) if fit is None else fit
@@ -63,7 +79,19 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
 
 
 def choose_by_seventh_point(solutions, seventh):
-    """Index of the solution whose cameras reproject a seventh point (3, 2) best."""
+    """Index of the solution whose cameras reproject a seventh point (3, 2) best.
+
+    Examples
+    --------
+    >>> from sixpoint import solve_three_views
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=7)
+    >>> solutions = solve_three_views(problem.views[:, :6])
+    >>> k = choose_by_seventh_point(solutions, problem.views[:, 6])
+    >>> from sixpoint import space_invariants
+    >>> bool(np.allclose(solutions[k].invariants, space_invariants(problem.points[:6])))
+    True
+    """
     errors = []
     for s in solutions:
         X = reconstruct(s.cameras, seventh[:, None, :])
@@ -87,7 +115,18 @@ def _resection_residual(points, pixels):
 
 def choose_by_fourth_view(solutions, fourth):
     """Index of the solution whose six points are most consistent with a fourth view
-    (6, 2): the smallest DLT resection residual."""
+    (6, 2): the smallest DLT resection residual.
+
+    Examples
+    --------
+    >>> from sixpoint import solve_three_views, space_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_views=4)
+    >>> solutions = solve_three_views(problem.views[:3])
+    >>> k = choose_by_fourth_view(solutions, problem.views[3])
+    >>> bool(np.allclose(solutions[k].invariants, space_invariants(problem.points)))
+    True
+    """
     return int(np.argmin([_resection_residual(s.points.real, fourth) for s in solutions]))
 
 
@@ -96,6 +135,12 @@ def disambiguation_study(noise_levels=(0.0, 0.5, 1.0, 2.0), problems=300, rng=0)
 
     Random problems with seven points and four views; noise uniform +-k px; only problems with
     more than one real solution count.  "Right" is the solution closest to the truth.
+
+    Examples
+    --------
+    >>> table = disambiguation_study(noise_levels=(0.0,), problems=10, rng=0)
+    >>> float(table.loc[0, "right_share_seventh_point"])
+    1.0
     """
     generator = np.random.default_rng(rng)
     records = []
