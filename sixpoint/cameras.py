@@ -32,7 +32,7 @@ def camera_scale(point, p5, p6):
     >>> from sixpoint.solve import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0)
-    >>> _, p5, p6, _ = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, p5, p6, _ = view_invariants(problem.views)
     >>> from sixpoint.invariants import space_canonical_point
     >>> k = camera_scale(space_canonical_point(problem.points), p5, p6)
     >>> k.shape
@@ -55,7 +55,7 @@ def paper_camera_scales(invariants, p5, p6):
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
-    >>> _, p5, p6, _ = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, p5, p6, _ = view_invariants(problem.views)
     >>> P = space_canonical_point(problem.points)
     >>> first, second = paper_camera_scales(P[:3] / P[3], p5[0], p6[0])
     >>> bool(np.isclose(first, second) and np.isclose(first, camera_scale(P, p5[0], p6[0])))

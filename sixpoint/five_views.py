@@ -35,7 +35,7 @@ def linear_relative_invariants(invariants) -> np.ndarray:
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint import space_invariants
     >>> problem = random_problem(rng=2, n_views=4)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> I = linear_relative_invariants(i)
     >>> bool(np.allclose(I[[1, 3, 1]] / I[[5, 5, 2]], space_invariants(problem.points)))
     True

@@ -23,7 +23,7 @@ def equation_residuals(points, invariants) -> np.ndarray:
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> r = equation_residuals(space_canonical_point(problem.points)[None], i)
     >>> r.shape, bool(np.abs(r).max() < 1e-12)
     ((1, 3), True)
@@ -54,7 +54,7 @@ def polish_points(points: np.ndarray, invariants: np.ndarray, iterations: int = 
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> P = space_canonical_point(problem.points)
     >>> rough = P + 1e-6
     >>> better = polish_points(rough[None], i)[0]

@@ -61,16 +61,17 @@ def canonical_points(point) -> np.ndarray:
 
 
 def view_invariants(views, name: str = "views"):
-    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6).
+    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6) of
+    views (V, 6, 2) pixels or (V, 6, 3) homogeneous; errors name the view and the points.
 
     Examples
     --------
     >>> from sixpoint.simulation import random_problem
-    >>> views = np.stack([np.c_[v, np.ones(6)] for v in random_problem(rng=0).views])
-    >>> collineations, p5, p6, invariants = view_invariants(views)
+    >>> collineations, p5, p6, invariants = view_invariants(random_problem(rng=0).views)
     >>> collineations.shape, invariants.shape
     ((3, 3, 3), (3, 6))
     """
+    views = as_point_stack(views, name, (2, 3), count=6)
     canon = [canonical_view(view, f"{name}[{j}]") for j, view in enumerate(views)]
     collineations = np.array([c[0] for c in canon])
     p5 = np.array([c[1] for c in canon])

@@ -17,7 +17,7 @@ def test_generated_module_is_up_to_date():
 
 def invariants_of(seed):
     problem = random_problem(rng=seed)
-    _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    _, _, _, i = view_invariants(problem.views)
     return i, space_canonical_point(problem.points)
 
 

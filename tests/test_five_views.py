@@ -20,8 +20,7 @@ def test_exact_recovery(n_views):
 def test_erratum_plain_null_space_is_trivial():
     # the paper's "linear solution ignoring the quadrics" returns (1, ..., 1) for five views
     problem = random_problem(rng=1, n_views=5)
-    _, _, _, invariants = view_invariants(
-        np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    _, _, _, invariants = view_invariants(problem.views)
     _, singular, vt = np.linalg.svd(invariants)
     assert singular[-1] < 1e-12  # rank 4, never 5: the null space is a pencil
     null = vt[-2:]
@@ -31,8 +30,7 @@ def test_erratum_plain_null_space_is_trivial():
 
 def test_four_views_suffice_for_the_corrected_method():
     problem = random_problem(rng=2, n_views=4)
-    _, _, _, invariants = view_invariants(
-        np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    _, _, _, invariants = view_invariants(problem.views)
     I = linear_relative_invariants(invariants)
     np.testing.assert_allclose(I[[1, 3, 1]] / I[[5, 5, 2]], space_invariants(problem.points),
                                rtol=1e-8)

@@ -88,7 +88,7 @@ def test_routes_agree():
 
 def test_paper_camera_scales_agree_with_least_squares():
     problem = random_problem(rng=11)
-    _, p5, p6, _ = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    _, p5, p6, _ = view_invariants(problem.views)
     point = space_canonical_point(problem.points)
     alpha_beta_gamma = point[:3] / point[3]
     for j in range(3):

@@ -99,7 +99,7 @@ def pencil_cubic(invariants: np.ndarray):
     >>> from sixpoint.solve import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> cubic, directions = pencil_cubic(i)
     >>> cubic.shape, directions.shape
     ((4,), (2, 6))
@@ -131,7 +131,7 @@ def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> cubic, directions = pencil_cubic(i)
     >>> pencil_points(homogeneous_cubic_roots(cubic)[0], directions).shape
     (3, 4)
@@ -156,11 +156,11 @@ def route(invariants: np.ndarray):
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> cubic, back = route(i)
     >>> points = back(homogeneous_cubic_roots(cubic)[0])
     >>> truth = space_canonical_point(problem.points)
-    >>> bool(min(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real), 1) < 1e-8)
+    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real) < 1e-8)
     True
     """
     cubic, directions = pencil_cubic(invariants)

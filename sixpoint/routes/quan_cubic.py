@@ -108,7 +108,7 @@ def route(invariants: np.ndarray):
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
-    >>> _, _, _, i = view_invariants(np.stack([np.c_[v, np.ones(6)] for v in problem.views]))
+    >>> _, _, _, i = view_invariants(problem.views)
     >>> cubic, back = route(i)
     >>> points = back(homogeneous_cubic_roots(cubic)[0])
     >>> truth = space_canonical_point(problem.points)
