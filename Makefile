@@ -48,6 +48,7 @@ test: $(STAMP)
 
 benchmark: $(STAMP)
 	$(PY) benchmarks/accuracy.py
+	$(PY) benchmarks/speed.py
 
 clean:
 	rm -rf $(VENV)
