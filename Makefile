@@ -36,6 +36,7 @@ reproduce: $(STAMP)
 execute/%.ipynb: $(STAMP)
 	cd $(dir $*) && $(CURDIR)/$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
 	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $*).ipynb
+	$(PY) -c "from sixpoint.report import tidy_notebook; tidy_notebook('$*.ipynb')"
 
 ifeq ($(SIXPOINT_VGG_DATA),)
 NBVAL_SKIP := $(foreach nb,$(REAL_DATA_NOTEBOOKS),--ignore=$(nb))

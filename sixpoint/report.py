@@ -5,7 +5,7 @@ from __future__ import annotations
 import importlib
 import platform
 
-__all__ = ["version_record"]
+__all__ = ["version_record", "save_table", "save_figure", "tidy_notebook"]
 
 PACKAGES = ("sixpoint", "numpy", "scipy", "sympy", "pandas", "matplotlib")
 
@@ -31,7 +31,17 @@ FIGURES_DIR = __import__("pathlib").Path(__file__).resolve().parents[1] / "figur
 
 
 def save_table(frame, name: str, digits: int = 6, directory=None):
-    """Write ``frame`` to ``figures/NAME.csv`` and ``figures/NAME.md``; return it rounded."""
+    """Write ``frame`` to ``figures/NAME.csv`` and ``figures/NAME.md``; return it rounded.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, pandas as pd
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> save_table(pd.DataFrame({"x": [1 / 3]}), "t", digits=3, directory=folder)["x"].tolist()
+    [0.333]
+    >>> sorted(p.name for p in folder.iterdir())
+    ['t.csv', 't.md']
+    """
     directory = FIGURES_DIR if directory is None else directory
     directory.mkdir(parents=True, exist_ok=True)
     rounded = frame.round(digits)
@@ -41,8 +51,66 @@ def save_table(frame, name: str, digits: int = 6, directory=None):
 
 
 def save_figure(figure, name: str, directory=None) -> None:
-    """Write a matplotlib figure to ``figures/NAME.png`` (fixed metadata, reproducible)."""
+    """Write a matplotlib figure to ``figures/NAME.png`` (fixed metadata, reproducible).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import matplotlib.pyplot as plt
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> save_figure(plt.figure(), "empty", directory=folder)
+    >>> [p.name for p in folder.iterdir()]
+    ['empty.png']
+    """
     directory = FIGURES_DIR if directory is None else directory
     directory.mkdir(parents=True, exist_ok=True)
     figure.savefig(directory / f"{name}.png", dpi=110, bbox_inches="tight",
                    metadata={"Software": None})
+
+
+def tidy_notebook(path) -> bool:
+    """Make an executed notebook reproducible byte for byte: merge consecutive stream outputs of
+    the same stream (their split depends on timing) and drop the stored widget state and
+    widget views (random model ids; the widget cells are nbval-skip).  Returns True if changed.
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "n.ipynb"
+    >>> chunks = [{"output_type": "stream", "name": "stdout", "text": [t]} for t in ("a\\n", "b\\n")]
+    >>> _ = path.write_text(json.dumps({"cells": [{"cell_type": "code", "outputs": chunks}],
+    ...                                 "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
+    >>> tidy_notebook(path), json.loads(path.read_text())["cells"][0]["outputs"][0]["text"]
+    (True, ['a\\n', 'b\\n'])
+    >>> tidy_notebook(path)
+    False
+    """
+    import json
+    import pathlib
+
+    path = pathlib.Path(path)
+    original = path.read_text()
+    notebook = json.loads(original)
+    notebook.get("metadata", {}).pop("widgets", None)
+    for cell in notebook["cells"]:
+        merged = []
+        for output in cell.get("outputs", []):
+            data = output.get("data", {})
+            if "application/vnd.jupyter.widget-view+json" in data:
+                continue
+            if (merged and output.get("output_type") == "stream"
+                    and merged[-1].get("output_type") == "stream"
+                    and merged[-1].get("name") == output.get("name")):
+                merged[-1]["text"] = "".join(merged[-1]["text"]) + "".join(output["text"])
+                continue
+            merged.append(output)
+        if "outputs" in cell:
+            for output in merged:
+                if output.get("output_type") == "stream" and isinstance(output["text"], str):
+                    output["text"] = output["text"].splitlines(keepends=True)
+            cell["outputs"] = merged
+    text = json.dumps(notebook, indent=1, sort_keys=True, ensure_ascii=False) + "\n"  # as nbformat
+    if text != original:
+        path.write_text(text)
+        return True
+    return False
