@@ -18,7 +18,7 @@ import numpy as np
 from ._validation import RELATIVE_TOLERANCE, _as_real_array
 from ._small import det3 as _det3, norm_last
 from .cameras import camera_scale, canonical_camera, pixel_camera
-from .invariants import invariants_from_coordinates
+from .invariants import invariants_from_coordinates, normalize_relative_invariants
 from .polish import polish_points
 from .routes import p5_pencil, quan_cubic
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
@@ -89,15 +89,6 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     return canonical[0], canonical[1], inverse, at_infinity | coincident | collinear
 
 
-def _normalized_invariants(p5, p6):
-    invariants = invariants_from_coordinates(p5, p6)
-    norm = norm_last(invariants, keepdims=True)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        invariants = invariants / norm
-    largest = np.take_along_axis(invariants, np.argmax(np.abs(invariants), -1)[..., None], -1)
-    return invariants * np.where(largest < 0, -1.0, 1.0), norm[..., 0] == 0
-
-
 def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
     """Pixel cameras (..., R, 3, 3, 4) of solutions ``points`` (..., R, 4) (Sec. V-A).
 
@@ -143,7 +134,7 @@ def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
 
 def _kernel(points, method, complex_roots, with_inverse):
     p5, p6, inverse, bad = canonical_views(points, with_inverse)
-    invariants, zero = _normalized_invariants(p5, p6)
+    invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6))
     gram = invariants @ np.swapaxes(invariants, -1, -2)
     dependent = np.linalg.det(gram) < RELATIVE_TOLERANCE ** 2 * np.trace(gram, axis1=-2,
                                                                           axis2=-1) ** 3

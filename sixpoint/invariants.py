@@ -31,6 +31,7 @@ __all__ = [
     "image_basis_coordinates",
     "canonical_view",
     "point_from_relative_invariants",
+    "normalize_relative_invariants",
     "image_invariants",
     "invariants_from_coordinates",
     "space_relative_invariants",
@@ -196,12 +197,29 @@ def invariants_from_coordinates(p5, p6) -> np.ndarray:
     ], axis=-1)
 
 
+def normalize_relative_invariants(invariants):
+    """Scale relative invariants (..., 6) to unit norm with their largest-magnitude entry
+    positive; returns them and a mask (...) of the all-zero (undefined) ones.
+
+    Examples
+    --------
+    >>> unit, zero = normalize_relative_invariants([[0.0, -3, 0, 0, 0, 4], [0, 0, 0, 0, 0, 0]])
+    >>> np.round(unit[0], 6).tolist(), zero.tolist()
+    ([0.0, -0.6, 0.0, 0.0, 0.0, 0.8], [False, True])
+    """
+    invariants = np.asarray(invariants, dtype=float)
+    norm = np.sqrt(np.sum(invariants * invariants, axis=-1, keepdims=True))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        unit = invariants / norm
+    largest = np.take_along_axis(unit, np.argmax(np.abs(unit), -1)[..., None], -1)
+    return unit * np.where(largest < 0, -1.0, 1.0), norm[..., 0] == 0
+
+
 def _normalized(vector: np.ndarray) -> np.ndarray:
-    norm = np.linalg.norm(vector)
-    if norm == 0:
+    unit, zero = normalize_relative_invariants(vector)
+    if np.any(zero):
         raise DegenerateConfigurationError("all six relative invariants vanish")
-    vector = vector / norm
-    return vector if vector[np.argmax(np.abs(vector))] > 0 else -vector
+    return unit
 
 
 def image_invariants(x) -> np.ndarray:

@@ -76,7 +76,7 @@ def view_invariants(views, name: str = "views"):
     collineations = np.array([c[0] for c in canon])
     p5 = np.array([c[1] for c in canon])
     p6 = np.array([c[2] for c in canon])
-    invariants = np.array([_normalized(i) for i in invariants_from_coordinates(p5, p6)])
+    invariants = _normalized(invariants_from_coordinates(p5, p6))
     return collineations, p5, p6, invariants
 
 
