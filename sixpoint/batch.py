@@ -16,15 +16,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, _as_real_array
-from ._small import det3 as _det3, norm_last
+from ._small import norm_first, sum_first
 from .cameras import camera_scale, canonical_camera, pixel_camera
 from .invariants import invariants_from_coordinates, normalize_relative_invariants
 from .polish import polish_points
 from .routes import p5_pencil, quan_cubic
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
-__all__ = ["ROUTES", "DEFAULT_METHOD", "REAL_TOLERANCE", "BatchSolutions",
-           "solve_three_views_batch", "solve_kernel", "cameras_from_points",
+__all__ = ["ROUTES", "DEFAULT_METHOD", "REAL_TOLERANCE", "POLISH_STEPS", "BatchSolutions",
+           "solve_three_views_batch", "solve_kernel", "kernel_layout", "cameras_from_points",
            "canonical_views"]
 
 #: The solver routes: the paper's cubic (Sec. IV-B/C) and the P^5 pencil (Sec. IV-E).
@@ -33,16 +33,28 @@ ROUTES = {"cubic": quan_cubic.route, "p5": p5_pencil.route}
 DEFAULT_METHOD = "p5"
 #: A root counts as real when its imaginary part is below this, relative to its modulus.
 REAL_TOLERANCE = 1e-8
-_CHUNK = 1 << 15
+#: Newton steps on (4)-(6) per route.  Measured on ``benchmarks/accuracy.py`` (2 x 10^4
+#: problems) and on 5000 problems at each camera distance 2, 6, 50, 500: the pencil route's
+#: roots are already at the rounding level (0, 1 and 3 steps give the same percentiles and no
+#: missing solution), so it is not polished; the paper's route needs 3 (with 2 steps its
+#: 99.9th percentile worst reprojection rises from 7e-9 to 1e-8 px, with 1 to 1e-6 px).
+POLISH_STEPS = {"cubic": 3, "p5": 0}
+_CHUNK = 1 << 12
+
+
+def _det2(x, y, a, b, c):
+    """``det[(x, y, 1)_a; (x, y, 1)_b; (x, y, 1)_c]`` for points indexed along axis 0."""
+    return (x[b] - x[a]) * (y[c] - y[a]) - (x[c] - x[a]) * (y[b] - y[a])
 
 
 def canonical_views(points: np.ndarray, with_inverse: bool = True):
-    """Closed-form plane collineations of points 1-4 for points (..., 6, 3) per view.
+    """Closed-form plane collineations of points 1-4, components first.
 
-    Returns ``p5``, ``p6`` (..., 3) unit-norm canonical coordinates, ``inverse`` (..., 3, 3)
-    the Appendix's ``A^-1`` in the caller's coordinates (None unless ``with_inverse``), and
-    ``bad`` (...) flags: a point at
-    infinity, two coincident points, or three collinear basis points.
+    ``points`` (6, 3, ...): six homogeneous image points per view (the trailing axes are the
+    batch, e.g. views and problems).  Returns ``p5``, ``p6`` (3, ...) unit-norm canonical
+    coordinates, ``inverse`` (3, 3, ...) the Appendix's ``A^-1`` in the caller's coordinates
+    (None unless ``with_inverse``), and ``bad`` (...) flags: a point at infinity, two
+    coincident points, or three collinear basis points.
 
     Examples
     --------
@@ -51,109 +63,136 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     >>> bool(bad), np.round(inverse @ [1.0, 1.0, 1.0] / (inverse @ [1.0, 1.0, 1.0])[2], 12) + 0.0
     (False, array([1., 1., 1.]))
     """
-    w = points[..., 2]
-    scale = np.max(np.abs(points[..., :2]), axis=-1)
-    at_infinity = np.any(np.abs(w) <= RELATIVE_TOLERANCE * scale, axis=-1)
-    safe_w = np.where(np.abs(w) > 0, w, 1.0)
-    euclid = points[..., :2] / safe_w[..., None]
-    centroid = sum(euclid[..., k, :] for k in range(6))[..., None, :] / 6
-    spread = sum(norm_last(euclid[..., k, :] - centroid[..., 0, :]) for k in range(6)) / 6
+    x, y, w = points[:, 0], points[:, 1], points[:, 2]                     # (6, ...)
+    if np.all(w == 1):                                                     # pixels: finite
+        at_infinity = np.zeros(w.shape[1:], dtype=bool)
+    else:
+        at_infinity = np.any(np.abs(w) <= RELATIVE_TOLERANCE
+                             * np.maximum(np.abs(x), np.abs(y)), axis=0)
+        safe_w = np.where(w != 0, w, 1.0)
+        x, y = x / safe_w, y / safe_w                                      # Euclidean
+    # normalised frame (centroid at 0, mean distance 1) for the determinants' conditioning
+    nx, ny = x - sum_first(x) / 6, y - sum_first(y) / 6
+    spread = sum_first(np.sqrt(nx * nx + ny * ny)) / 6
     spread = np.where(spread > 0, spread, 1.0)
-    normal = np.concatenate([(euclid - centroid) / spread[..., None, None],
-                             np.ones(euclid.shape[:-1] + (1,))], axis=-1)
-    unit = normal / norm_last(normal, keepdims=True)
-    closest = np.full(points.shape[:-2], np.inf)
-    for a in range(6):
-        for b in range(a + 1, 6):
-            gap = normal[..., a, :2] - normal[..., b, :2]
-            closest = np.minimum(closest, gap[..., 0] ** 2 + gap[..., 1] ** 2)
+    nx /= spread
+    ny /= spread
+    if not with_inverse:
+        del x, y                                                           # bound the memory
+    closest = np.full(nx.shape[1:], np.inf)                                # over all pairs
+    for a in range(5):
+        dx, dy = nx[a + 1:] - nx[a], ny[a + 1:] - ny[a]
+        closest = np.minimum(closest, np.min(dx * dx + dy * dy, axis=0))
     coincident = closest < 1e-14
-    q1, q2, q3, q4, p5, p6 = (unit[..., k, :] for k in range(6))
-    collinear = np.min(np.abs(np.stack([_det3(q1, q2, q3), _det3(q1, q2, q4),
-                                        _det3(q1, q3, q4), _det3(q2, q3, q4)])), axis=0)
-    collinear = collinear < RELATIVE_TOLERANCE
-    l1, l2, l3 = _det3(q4, q2, q3), _det3(q1, q4, q3), _det3(q1, q2, q4)  # Δ423, Δ143, Δ124
+    length = np.sqrt(nx * nx + ny * ny + 1)                                # |(nx, ny, 1)|
+    l1, l2, l3 = _det2(nx, ny, 3, 1, 2), _det2(nx, ny, 0, 3, 2), _det2(nx, ny, 0, 1, 3)
+    l0 = _det2(nx, ny, 0, 1, 2)                                            # Δ123
+    # three collinear basis points: a determinant of unit rows below the tolerance
+    unit = [abs(d) / (length[i] * length[j] * length[k]) for d, (i, j, k) in
+            ((l0, (0, 1, 2)), (l3, (0, 1, 3)), (l2, (0, 2, 3)), (l1, (1, 2, 3)))]
+    collinear = np.minimum(np.minimum(unit[0], unit[1]), np.minimum(unit[2], unit[3])) \
+        < RELATIVE_TOLERANCE
     with np.errstate(divide="ignore", invalid="ignore"):
-        canonical = [np.stack([_det3(p, q2, q3) / l1, _det3(q1, p, q3) / l2,
-                               _det3(q1, q2, p) / l3], axis=-1) for p in (p5, p6)]
-    canonical = [c / norm_last(c, keepdims=True) for c in canonical]
+        # Appendix: point p -> (Δp23 / Δ423, Δ1p3 / Δ143, Δ12p / Δ124)
+        canonical = [np.stack([_det2(nx, ny, p, 1, 2) / l1, _det2(nx, ny, 0, p, 2) / l2,
+                               _det2(nx, ny, 0, 1, p) / l3]) for p in (4, 5)]
+    canonical = [c / norm_first(c) for c in canonical]
     inverse = None
     if with_inverse:
-        # Appendix: A^-1 = (q1 Δ423, q2 Δ143, q3 Δ124) in the normalised frame, then undo it
-        inverse = np.stack([q1 * l1[..., None], q2 * l2[..., None], q3 * l3[..., None]], -1)
-        undo = np.zeros(points.shape[:-2] + (3, 3))
-        undo[..., 0, 0] = undo[..., 1, 1] = spread
-        undo[..., :2, 2] = centroid[..., 0, :]
-        undo[..., 2, 2] = 1.0
-        inverse = undo @ inverse
+        # Appendix: A^-1 = (q1 Δ423, q2 Δ143, q3 Δ124); the normalising similarity cancels
+        # into a common factor, so q_k are the caller's Euclidean points
+        ones = np.ones_like(x[0])
+        inverse = np.stack([np.stack([x[k] * l, y[k] * l, ones * l], axis=0)
+                            for k, l in enumerate((l1, l2, l3))], axis=1)
     return canonical[0], canonical[1], inverse, at_infinity | coincident | collinear
 
 
 def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
-    """Pixel cameras (..., R, 3, 3, 4) of solutions ``points`` (..., R, 4) (Sec. V-A).
+    """Pixel cameras (3, 4, R, V, ...) of solutions ``points`` (4, R, ...) (Sec. V-A).
 
-    ``p5``, ``p6`` (..., 3, 3): canonical images per view; ``inverse`` (..., 3, 3, 3): each
-    view's ``A^-1``.
+    ``p5``, ``p6`` (3, V, ...): canonical images per view; ``inverse`` (3, 3, V, ...): each
+    view's ``A^-1``.  Components first, as in :func:`solve_kernel`.
 
     Examples
     --------
     >>> from sixpoint.simulation import random_problem
     >>> views = random_problem(rng=0).views
-    >>> out = solve_kernel(np.concatenate([views, np.ones((3, 6, 1))], axis=-1)[None])
+    >>> out = solve_kernel(kernel_layout(views[None]))
     >>> cameras_from_points(out["points"].real, out["p5"], out["p6"], out["inverse"]).shape
-    (1, 3, 3, 3, 4)
+    (3, 4, 3, 3, 1)
     """
-    points = points[..., :, None, :]                                  # (..., R, 1, 4)
-    p5, p6 = p5[..., None, :, :], p6[..., None, :, :]                 # (..., 1, 3, 3)
-    k = camera_scale(points, p5, p6)                                  # (..., R, 3)
-    return pixel_camera(canonical_camera(k, p5), inverse[..., None, :, :, :])
+    points = points[:, :, None]                                       # (4, R, 1, ...)
+    p5, p6, inverse = p5[:, None], p6[:, None], inverse[:, :, None]   # (3, 1, V, ...)
+    return pixel_camera(canonical_camera(camera_scale(points, p5, p6), p5), inverse)
+
+
+def kernel_layout(views) -> np.ndarray:
+    """Problems ``views`` (N, V, 6, 2|3) as the kernel's contiguous (6, 3, V, N) array.
+
+    Examples
+    --------
+    >>> kernel_layout(np.zeros((10, 3, 6, 2))).shape
+    (6, 3, 3, 10)
+    """
+    views = np.asarray(views, dtype=float)
+    layout = np.empty((6, 3) + views.shape[1::-1])
+    layout[:, :views.shape[-1]] = np.transpose(views, (2, 3, 1, 0))
+    if views.shape[-1] == 2:
+        layout[:, 2] = 1.0
+    return layout
 
 
 def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
                  complex_roots: bool = True, with_inverse: bool = True) -> dict:
-    """All three roots of problems ``points`` (N, 3, 6, 3), homogeneous and finite.
+    """All three roots of problems ``points`` (6, 3, 3, N), homogeneous and finite.
 
-    With ``complex_roots=False`` only the real roots are polished (in real arithmetic, the
-    batch solver's case); the complex ones are returned unpolished.
+    The kernel's arrays are components first, batch last (see :mod:`sixpoint._small`):
+    ``points[k, c, v, n]`` is coordinate ``c`` of point ``k`` in view ``v`` of problem ``n``
+    (:func:`kernel_layout` makes it from the usual (N, 3, 6, 2|3)).  With
+    ``complex_roots=False`` only the real roots are polished (in real arithmetic, the batch
+    solver's case); the complex ones are returned unpolished.
 
-    Returns a dict of arrays: ``points`` (N, 3, 4) polished roots (complex), ``is_real``
-    (N, 3), ``degenerate`` (N,), ``invariants`` (N, 3, 6), ``p5``, ``p6`` (N, 3, 3) and
-    ``inverse`` (N, 3, 3, 3).
+    Returns a dict of arrays: ``points`` (4, 3, N) polished roots (complex), ``is_real``
+    (3, N), ``degenerate`` (N,), ``invariants`` (6, 3, N), ``p5``, ``p6`` (3, 3, N) and
+    ``inverse`` (3, 3, 3, N).
 
     Examples
     --------
     >>> from sixpoint.simulation import random_problem
     >>> views = random_problem(rng=0).views
-    >>> out = solve_kernel(np.concatenate([views, np.ones((3, 6, 1))], axis=-1)[None])
-    >>> out["points"].shape, out["is_real"].tolist(), out["degenerate"].tolist()
-    ((1, 3, 4), [[True, True, True]], [False])
+    >>> out = solve_kernel(kernel_layout(views[None]))
+    >>> out["points"].shape, out["is_real"].T.tolist(), out["degenerate"].tolist()
+    ((4, 3, 1), [[True, True, True]], [False])
     """
     with np.errstate(all="ignore"):  # degenerate problems are flagged, not warned about
         return _kernel(points, method, complex_roots, with_inverse)
 
 
+_PLACEHOLDER = (np.eye(3, 6) + 0.1).T[..., None]   # invariants that keep degenerate rows finite
+
+
 def _kernel(points, method, complex_roots, with_inverse):
-    p5, p6, inverse, bad = canonical_views(points, with_inverse)
+    p5, p6, inverse, bad = canonical_views(points, with_inverse)      # (3, V, N), (V, N)
     invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6))
-    gram = invariants @ np.swapaxes(invariants, -1, -2)
-    dependent = np.linalg.det(gram) < RELATIVE_TOLERANCE ** 2 * np.trace(gram, axis1=-2,
-                                                                          axis2=-1) ** 3
-    degenerate = np.any(bad | zero, axis=-1) | dependent
-    invariants = np.where(degenerate[:, None, None], np.eye(3, 6) + 0.1, invariants)
+    gram = sum_first(invariants[:, :, None] * invariants[:, None, :])  # (V, V, N)
+    det = (gram[0, 0] * (gram[1, 1] * gram[2, 2] - gram[1, 2] ** 2)
+           - gram[0, 1] * (gram[0, 1] * gram[2, 2] - gram[1, 2] * gram[0, 2])
+           + gram[0, 2] * (gram[0, 1] * gram[1, 2] - gram[1, 1] * gram[0, 2]))
+    dependent = det < RELATIVE_TOLERANCE ** 2 * (gram[0, 0] + gram[1, 1] + gram[2, 2]) ** 3
+    del gram, det
+    degenerate = np.any(bad | zero, axis=0) | dependent
+    invariants = np.where(degenerate, _PLACEHOLDER, invariants)
     cubic, back_substitute = ROUTES[method](invariants)
-    roots, valid = homogeneous_cubic_roots(cubic)
-    found = back_substitute(roots)
-    magnitude = np.max(np.abs(found), axis=-1)
-    is_real = np.all(np.abs(found.imag) <= REAL_TOLERANCE * magnitude[..., None], axis=-1)
+    roots, valid = homogeneous_cubic_roots(cubic)                      # (2, 3, N), max |.| = 1
+    is_real = np.all(np.abs(roots.imag) <= REAL_TOLERANCE, axis=0)    # (3, N)
     if complex_roots:
-        polished = polish_points(np.where(is_real[..., None], found.real + 0j, found),
-                                 invariants)
-    else:
-        polished = polish_points(np.where(is_real[..., None], found.real, 1.0), invariants)
-    degenerate |= ~valid | ~np.all(np.isfinite(polished), axis=(-2, -1))
-    return {"points": polished, "is_real": is_real & ~degenerate[:, None],
-            "degenerate": degenerate, "invariants": invariants, "p5": p5, "p6": p6,
-            "inverse": inverse}
+        found = back_substitute(np.where(is_real, roots.real + 0j, roots))   # (4, 3, N)
+    else:  # the real roots only, in real arithmetic (the others get a finite stand-in)
+        found = np.where(is_real, back_substitute(np.where(is_real, roots.real, 1.0)), 1.0)
+    polished = polish_points(found, invariants, POLISH_STEPS[method])
+    degenerate |= ~valid | ~np.all(np.isfinite(polished), axis=(0, 1))
+    return {"points": polished, "is_real": is_real & ~degenerate, "degenerate": degenerate,
+            "invariants": invariants, "p5": p5, "p6": p6, "inverse": inverse}
 
 
 @dataclass(frozen=True)
@@ -181,32 +220,49 @@ class BatchSolutions:
 
 
 def _solve_chunk(views: np.ndarray, method: str, return_cameras: bool):
-    finite = np.all(np.isfinite(views), axis=(1, 2, 3))
-    points = np.where(finite[:, None, None, None], views, 1.0)
-    if points.shape[-1] == 2:
-        points = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1)
-    zero = np.all(points == 0, axis=-1).any(axis=(1, 2))
-    points = np.where(zero[:, None, None, None], 1.0, points)
+    points = kernel_layout(views)                                        # (6, 3, 3, n)
+    usable = np.all(np.isfinite(points), axis=(0, 1, 2))
+    usable &= ~np.any(np.all(points == 0, axis=1), axis=(0, 1))          # no (0, 0, 0) point
+    points[..., ~usable] = 1.0
     result = solve_kernel(points, method, complex_roots=False, with_inverse=return_cameras)
     with np.errstate(all="ignore"):
-        return _collect(result, finite & ~zero, return_cameras)
+        return _collect(result, usable, return_cameras)
+
+
+def _sort_roots(key, arrays):
+    """Sort the three roots -- axis 0 of ``key`` (3, n) and of each array (3, ..., n) -- by
+    ``key``, with a three-comparator network (no per-problem sort calls)."""
+    key, arrays = key.copy(), [a.copy() for a in arrays]
+    for a, b in ((0, 1), (1, 2), (0, 1)):
+        swap = key[b] < key[a]
+        for array in [key] + arrays:
+            first, second = array[a].copy(), array[b].copy()
+            array[a], array[b] = np.where(swap, second, first), np.where(swap, first, second)
+    return arrays
 
 
 def _collect(result, usable, return_cameras):
-    real = result["is_real"] & usable[:, None]
-    point = result["points"].real
-    point = point * np.where(np.take_along_axis(
-        point, np.argmax(np.abs(point), -1)[..., None], -1) < 0, -1.0, 1.0)
+    real = result["is_real"] & usable                                    # (3, n)
+    point = result["points"].real                                        # (4, 3, n)
+    largest = point[0]
+    for component in point[1:]:
+        largest = np.where(np.abs(component) > np.abs(largest), component, largest)
+    point = point * np.where(largest < 0, -1.0, 1.0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        invariants = np.where(real[..., None], point[..., :3] / point[..., 3:], np.nan)
-    order = np.argsort(np.where(real, invariants[..., 0], np.inf), axis=-1, kind="stable")
-    invariants = np.take_along_axis(invariants, order[..., None], 1)
+        invariants = np.where(real, point[:3] / point[3], np.nan)        # (3, 3, n)
+    key = np.where(real, invariants[0], np.inf)
+    roots_first = [np.swapaxes(invariants, 0, 1), real]
+    if return_cameras:
+        roots_first.append(np.swapaxes(point, 0, 1))
+    invariants, real, *point = _sort_roots(key, roots_first)
     cameras = None
     if return_cameras:
-        cameras = cameras_from_points(point, result["p5"], result["p6"], result["inverse"])
-        cameras = np.where(real[..., None, None, None], cameras, np.nan)
-        cameras = np.take_along_axis(cameras, order[..., None, None, None], 1)
-    return invariants, real.sum(axis=-1), result["degenerate"] | ~usable, cameras
+        cameras = cameras_from_points(np.swapaxes(point[0], 0, 1), result["p5"], result["p6"],
+                                      result["inverse"])                 # (3, 4, R, V, n)
+        cameras = np.where(real[:, None], cameras, np.nan)
+        cameras = np.ascontiguousarray(np.transpose(cameras, (4, 2, 3, 0, 1)))
+    return (np.ascontiguousarray(np.transpose(invariants, (2, 0, 1))), real.sum(axis=0),
+            result["degenerate"] | ~usable, cameras)
 
 
 def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,

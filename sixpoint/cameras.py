@@ -16,16 +16,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._small import cross, dot, norm_last
+from ._small import cross, dot, norm_first
 
 __all__ = ["camera_scale", "paper_camera_scales", "canonical_camera", "pixel_camera"]
 
 
 def camera_scale(point, p5, p6):
-    """``k^(j)`` for solutions ``point`` (..., 4) and canonical images ``p5``, ``p6`` (..., 3).
+    """``k^(j)`` for solutions ``point`` (4, ...) and canonical images ``p5``, ``p6`` (3, ...).
 
     The least-squares value of ``(k s + g) x p6 = 0`` with ``C P = k s + g``; plain (not
-    conjugated) products, so exact for complex roots too.  Broadcasts over leading axes.
+    conjugated) products, so exact for complex roots too.  Components first; broadcasts
+    over the trailing axes.
 
     Examples
     --------
@@ -34,12 +35,12 @@ def camera_scale(point, p5, p6):
     >>> problem = random_problem(rng=0)
     >>> _, p5, p6, _ = view_invariants(problem.views)
     >>> from sixpoint.invariants import space_canonical_point
-    >>> k = camera_scale(space_canonical_point(problem.points), p5, p6)
+    >>> k = camera_scale(space_canonical_point(problem.points)[:, None], p5.T, p6.T)
     >>> k.shape
     (3,)
     """
     point, p5, p6 = (np.asarray(v) for v in (point, p5, p6))
-    xyz, t = point[..., :3], point[..., 3:]
+    xyz, t = point[:3], point[3]
     a = cross(xyz * p5, p6)       # s = xyz * p5
     b = cross(t - xyz, p6)        # g = t - xyz
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -70,7 +71,7 @@ def paper_camera_scales(invariants, p5, p6):
 
 
 def canonical_camera(k, p5) -> np.ndarray:
-    """``C^(j)`` (..., 3, 4) of Sec. V-A from ``k`` (...) and ``(u5, v5, w5)`` (..., 3).
+    """``C^(j)`` (3, 4, ...) of Sec. V-A from ``k`` (...) and ``(u5, v5, w5)`` (3, ...).
 
     Examples
     --------
@@ -80,18 +81,19 @@ def canonical_camera(k, p5) -> np.ndarray:
     >>> (C @ np.ones(4)).tolist()                     # point 5 goes to k (u5, v5, w5)
     [2.0, 2.0, 2.0]
     """
-    diagonal = np.asarray(p5) * np.asarray(k)[..., None] - 1      # c11, c22, c33
-    camera = np.zeros(diagonal.shape[:-1] + (3, 4), dtype=diagonal.dtype)
+    diagonal = np.asarray(p5) * np.asarray(k) - 1                 # c11, c22, c33
+    camera = np.zeros((3, 4) + diagonal.shape[1:], dtype=diagonal.dtype)
     for m in range(3):
-        camera[..., m, m] = diagonal[..., m]
-    camera[..., :, 3] = 1
+        camera[m, m] = diagonal[m]
+    camera[:, 3] = 1
     return camera
 
 
 def pixel_camera(camera, inverse_collineation) -> np.ndarray:
-    """The camera in the image's own coordinates, ``A^-1 C`` (..., 3, 4), unit Frobenius norm.
+    """The camera in the image's own coordinates, ``A^-1 C`` (3, 4, ...), unit Frobenius norm.
 
-    ``inverse_collineation`` (..., 3, 3) is the Appendix's ``A^-1`` of the image.
+    ``camera`` (3, 4, ...); ``inverse_collineation`` (3, 3, ...) is the Appendix's ``A^-1`` of
+    the image (components first, batch trailing).
 
     Examples
     --------
@@ -99,5 +101,6 @@ def pixel_camera(camera, inverse_collineation) -> np.ndarray:
     >>> round(float(np.linalg.norm(P)), 12)
     1.0
     """
-    pixel = np.asarray(inverse_collineation) @ np.asarray(camera)
-    return pixel / norm_last(pixel.reshape(pixel.shape[:-2] + (12,)))[..., None, None]
+    inverse, camera = np.asarray(inverse_collineation), np.asarray(camera)
+    pixel = sum(inverse[:, m, None] * camera[m][None] for m in range(3))   # (3, 4, ...)
+    return pixel / norm_first(pixel.reshape((12,) + pixel.shape[2:]))

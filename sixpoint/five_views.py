@@ -16,7 +16,7 @@ import numpy as np
 
 from ._validation import as_point_stack
 from .invariants import point_from_relative_invariants
-from .batch import cameras_from_points, canonical_views
+from .batch import cameras_from_points, canonical_views, kernel_layout
 from .polish import polish_points
 from .routes.p5_pencil import QUADRICS, complement_of_ones
 from .solve import Solution, canonical_points, view_invariants
@@ -85,14 +85,14 @@ def solve_five_views(views) -> Solution:
     >>> bool(np.allclose(solution.invariants, space_invariants(problem.points), rtol=1e-9))
     True
     """
-    from .cameras import camera_scale, canonical_camera, pixel_camera
 
     stack = as_point_stack(views, "views", (2, 3), count=6, min_views=5)
     _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
     point = point_from_relative_invariants(linear_relative_invariants(invariants)).real
-    point = polish_points(point[None], invariants)[0]
+    point = polish_points(point[:, None], invariants.T)[:, 0]
     point = point * np.sign(point[np.argmax(np.abs(point))])
-    p5, p6, inverse, _ = canonical_views(stack)
-    cameras = cameras_from_points(point[None], p5, p6, inverse)[0]
+    p5, p6, inverse, _ = canonical_views(kernel_layout(stack[None])[..., 0])
+    cameras = np.transpose(cameras_from_points(point[:, None], p5, p6, inverse)[:, :, 0],
+                           (2, 0, 1))                                       # (V, 3, 4)
     return Solution(point[:3] / point[3], point, cameras, canonical_points(point), True,
                     "linear")

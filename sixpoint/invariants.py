@@ -175,7 +175,8 @@ def canonical_view(points: np.ndarray, name: str):
 def invariants_from_coordinates(p5, p6) -> np.ndarray:
     """Relative invariants ``i1 .. i6`` from ``(u5, v5, w5)`` and ``(u6, v6, w6)`` (Sec. III-E).
 
-    Broadcasts over leading axes: ``p5`` and ``p6`` of shape (..., 3) give (..., 6).
+    Components first: ``p5`` and ``p6`` of shape (3, ...) give (6, ...), broadcasting over the
+    trailing (batch) axes.
 
     Examples
     --------
@@ -183,10 +184,8 @@ def invariants_from_coordinates(p5, p6) -> np.ndarray:
     >>> i.tolist(), float(i.sum())
     ([-2.0, 2.0, -1.0, -4.0, -4.0, 9.0], 0.0)
     """
-    p5 = np.asarray(p5, dtype=float)
-    p6 = np.asarray(p6, dtype=float)
-    u5, v5, w5 = np.moveaxis(p5, -1, 0)
-    u6, v6, w6 = np.moveaxis(p6, -1, 0)
+    u5, v5, w5 = np.asarray(p5, dtype=float)
+    u6, v6, w6 = np.asarray(p6, dtype=float)
     return np.stack([
         w6 * (u5 - v5),  # i1
         v6 * (w5 - u5),  # i2
@@ -194,25 +193,27 @@ def invariants_from_coordinates(p5, p6) -> np.ndarray:
         u6 * (v5 - w5),  # i4
         v5 * (w6 - u6),  # i5
         w5 * (u6 - v6),  # i6
-    ], axis=-1)
+    ])
 
 
 def normalize_relative_invariants(invariants):
-    """Scale relative invariants (..., 6) to unit norm with their largest-magnitude entry
+    """Scale relative invariants (6, ...) to unit norm with their largest-magnitude entry
     positive; returns them and a mask (...) of the all-zero (undefined) ones.
 
     Examples
     --------
-    >>> unit, zero = normalize_relative_invariants([[0.0, -3, 0, 0, 0, 4], [0, 0, 0, 0, 0, 0]])
-    >>> np.round(unit[0], 6).tolist(), zero.tolist()
+    >>> unit, zero = normalize_relative_invariants([[0.0, 0], [-3, 0], [0, 0], [0, 0], [0, 0], [4, 0]])
+    >>> np.round(unit[:, 0], 6).tolist(), zero.tolist()
     ([0.0, -0.6, 0.0, 0.0, 0.0, 0.8], [False, True])
     """
     invariants = np.asarray(invariants, dtype=float)
-    norm = np.sqrt(np.sum(invariants * invariants, axis=-1, keepdims=True))
+    norm = np.sqrt(sum(component * component for component in invariants))
+    largest = invariants[0]
+    for component in invariants[1:]:
+        largest = np.where(np.abs(component) > np.abs(largest), component, largest)
     with np.errstate(divide="ignore", invalid="ignore"):
-        unit = invariants / norm
-    largest = np.take_along_axis(unit, np.argmax(np.abs(unit), -1)[..., None], -1)
-    return unit * np.where(largest < 0, -1.0, 1.0), norm[..., 0] == 0
+        unit = invariants / np.where(largest < 0, -norm, norm)
+    return unit, norm == 0
 
 
 def _normalized(vector: np.ndarray) -> np.ndarray:
@@ -339,20 +340,24 @@ def relation_residual(space_inv, image_inv):
 
 
 _PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
+_INDEX = {pair: m for m, pair in enumerate(_PAIRS)} | {pair[::-1]: m for m, pair in enumerate(_PAIRS)}
+#: column k of P P^T as indices into (I1 .. I6, P_0^2 .. P_3^2)
+_COLUMNS = np.array([[6 + k if m == k else _INDEX[k, m] for m in range(4)] for k in range(4)])
 
 
 def point_from_relative_invariants(relative) -> np.ndarray:
     """The point ``(X, Y, Z, T)`` whose products ``XY, XZ, XT, YZ, YT, ZT`` are ``relative``.
 
-    Inverse of :func:`space_relative_invariants` up to scale, for real or complex (..., 6)
-    input.  The products fill the off-diagonal of the rank-one matrix ``P P^T``; each diagonal
-    entry ``P_k^2`` follows from the best-conditioned of its three expressions
-    ``(P_k P_a)(P_k P_b) / (P_a P_b)``, and the column ``k`` with the largest ``|P_k|`` gives
-    ``P`` itself.
+    Inverse of :func:`space_relative_invariants` up to scale, for real or complex input with
+    the components first, (6, ...) -> (4, ...).  The products fill the off-diagonal of the
+    rank-one matrix ``P P^T``; each diagonal entry ``P_k^2`` is the least-squares value of its
+    three expressions ``(P_k P_a)(P_k P_b) / (P_a P_b)`` (weighted by ``|P_a P_b|^2``, so the
+    best-conditioned dominates and none is 0/0 unless all are), and the column ``k`` with the
+    largest ``|P_k|`` gives ``P`` itself.
 
     Returns
     -------
-    point : ndarray, shape (..., 4)
+    point : ndarray, shape (4, ...)
         Unit-norm, complex when ``relative`` is.
 
     Examples
@@ -363,19 +368,22 @@ def point_from_relative_invariants(relative) -> np.ndarray:
     True
     """
     relative = np.asarray(relative)
-    outer = np.zeros(relative.shape[:-1] + (4, 4), dtype=relative.dtype)
-    for m, (p, q) in enumerate(_PAIRS):
-        outer[..., p, q] = outer[..., q, p] = relative[..., m]
-    for k in range(4):
-        others = [m for m in range(4) if m != k]
-        pairs = [(a, b) for a in others for b in others if a < b]
-        denominators = np.stack([outer[..., a, b] for a, b in pairs], axis=-1)
-        numerators = np.stack([outer[..., k, a] * outer[..., k, b] for a, b in pairs], axis=-1)
-        best = np.argmax(np.abs(denominators), axis=-1)[..., None]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            outer[..., k, k] = (np.take_along_axis(numerators, best, -1)
-                                / np.take_along_axis(denominators, best, -1))[..., 0]
-    diagonal = np.abs(np.diagonal(outer, axis1=-2, axis2=-1))
-    k = np.argmax(np.where(np.isfinite(diagonal), diagonal, -1), axis=-1)
-    point = np.take_along_axis(outer, k[..., None, None], -1)[..., 0]
-    return point / np.linalg.norm(point, axis=-1, keepdims=True)
+    conj = np.conj if np.iscomplexobj(relative) else (lambda value: value)
+    squares = []
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k in range(4):
+            numerator = denominator = 0
+            for a, b in ((a, b) for a, b in _PAIRS if k not in (a, b)):
+                d = conj(relative[_INDEX[a, b]])
+                numerator = numerator + relative[_INDEX[k, a]] * relative[_INDEX[k, b]] * d
+                denominator = denominator + (relative[_INDEX[a, b]] * d).real
+            squares.append(numerator / denominator)
+    magnitude = [np.abs(square) for square in squares]
+    magnitude = [np.where(np.isfinite(m), m, -1.0) for m in magnitude]
+    best, largest = np.zeros(np.shape(magnitude[0]), dtype=np.intp), magnitude[0]
+    for k in range(1, 4):
+        better = magnitude[k] > largest
+        best, largest = np.where(better, k, best), np.where(better, magnitude[k], largest)
+    columns = np.moveaxis(_COLUMNS[best], -1, 0)                              # (4, ...)
+    point = np.take_along_axis(np.concatenate([relative, np.stack(squares)]), columns, 0)
+    return point / np.sqrt(sum((c * conj(c)).real for c in point))

@@ -13,8 +13,10 @@ equations because it is linear under these assumptions and gives the metric upgr
 
 With a fully unknown constant K (five parameters) three views still give six Kruppa equations in
 theory, but no linear method exists: that case is not implemented.  Critical motions (e.g. all
-rotations about one axis with a varying focal length) make the linear system rank-deficient; the
-residual singular values are returned so that a caller can see it.
+rotations about one axis, as on an orbital rig) leave the linear system a null space of
+dimension two or more: the focal length is then not determined, and :func:`self_calibrate` raises
+instead of returning a value picked by rounding.  The singular values are returned otherwise,
+so that a caller can see how close to critical the data are.
 """
 
 from __future__ import annotations
@@ -23,10 +25,12 @@ import numpy as np
 
 from ._validation import DegenerateConfigurationError
 
-__all__ = ["SelfCalibration", "self_calibrate", "reference_calibration", "metric_points",
+__all__ = ["CRITICAL_TOLERANCE", "SelfCalibration", "self_calibrate", "reference_calibration", "metric_points",
            "noise_study"]
 
 _PAIRS = [(i, j) for i in range(4) for j in range(i, 4)]
+#: Singular values of the linear system below this, relative to the largest, count as zero.
+CRITICAL_TOLERANCE = 1e-8
 
 
 def _symmetric(q):
@@ -64,7 +68,9 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
     Raises
     ------
     DegenerateConfigurationError
-        The estimated absolute conic is not positive (noise, or a critical motion).
+        A critical motion (the linear system's two smallest singular values are both below
+        ``CRITICAL_TOLERANCE`` of the largest), or the estimated absolute conic is not
+        positive (noise, or a near-critical motion).
 
     Examples
     --------
@@ -76,6 +82,12 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
     ...                 for s in solve_three_views(problem.views)]
     >>> bool(min(abs(c["focal"] - 800) for c in calibrations) < 1e-6 * 800)
     True
+    >>> orbit = np.array([[[np.cos(a), 0, np.sin(a), 0], [0, 1, 0, 0], [-np.sin(a), 0, np.cos(a), 5]]
+    ...                   for a in (0.0, 0.4, 0.9)])         # rotations about one axis: critical
+    >>> self_calibrate(np.einsum("ij,vjk->vik", np.diag([800, 800, 1.0]), orbit), (0, 0))
+    Traceback (most recent call last):
+    ...
+    sixpoint._validation.DegenerateConfigurationError: `cameras`: a critical motion for self-calibration: the linear system has a 2-dimensional null space (singular values below 1e-08 of the largest), so the focal length is not determined
     """
     cameras = np.asarray(cameras, dtype=float)
     T = np.array([[1 / scale, 0, -principal_point[0] / scale],
@@ -89,6 +101,12 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
                  _quadratic_row(p1, p1) - _quadratic_row(p2, p2)]
     system = np.array(rows)
     _, singular, vt = np.linalg.svd(system)
+    null = system.shape[1] - int(np.sum(singular >= CRITICAL_TOLERANCE * singular[0]))
+    if null >= 2:
+        raise DegenerateConfigurationError(
+            f"`cameras`: a critical motion for self-calibration: the linear system has a {null}-"
+            f"dimensional null space (singular values below {CRITICAL_TOLERANCE:g} of the "
+            "largest), so the focal length is not determined")
     Q = _symmetric(vt[-1])
     values, vectors = np.linalg.eigh(Q)
     if np.sum(values > 0) < np.sum(values < 0):    # Q* is positive semi-definite up to sign

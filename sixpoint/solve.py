@@ -7,7 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
-from .batch import DEFAULT_METHOD, REAL_TOLERANCE, ROUTES, cameras_from_points, solve_kernel
+from .batch import (DEFAULT_METHOD, REAL_TOLERANCE, ROUTES, cameras_from_points,
+                    kernel_layout, solve_kernel)
 from .invariants import _normalized, canonical_view, invariants_from_coordinates
 
 __all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
@@ -76,7 +77,7 @@ def view_invariants(views, name: str = "views"):
     collineations = np.array([c[0] for c in canon])
     p5 = np.array([c[1] for c in canon])
     p6 = np.array([c[2] for c in canon])
-    invariants = _normalized(invariants_from_coordinates(p5, p6))
+    invariants = _normalized(invariants_from_coordinates(p5.T, p6.T)).T
     return collineations, p5, p6, invariants
 
 
@@ -147,22 +148,22 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     if method not in METHODS:
         raise ValueError(f"`method` must be one of {sorted(METHODS)}, got {method!r}")
     stack = as_point_stack(views, "views", (2, 3), count=6, views=3)
-    result = solve_kernel(stack[None], method)
+    result = solve_kernel(kernel_layout(stack[None]), method)
     if result["degenerate"][0]:
         # the detailed checks name the view and the points; they run only when needed
         _, _, _, invariants = view_invariants(stack)
         _check_independent(invariants, "views")
         raise DegenerateConfigurationError("`views`: the cubic of the problem is degenerate")
-    points = result["points"][0]
-    keep = [r for r in range(3) if result["is_real"][0, r] or include_complex]
-    chosen = np.array([points[r].real if result["is_real"][0, r] else points[r] for r in keep])
-    chosen = chosen.reshape(-1, 4)
+    points, real = result["points"][..., 0].T, result["is_real"][:, 0]      # (3, 4), (3,)
+    keep = [r for r in range(3) if real[r] or include_complex]
+    chosen = np.array([points[r].real if real[r] else points[r] for r in keep]).reshape(-1, 4)
     if chosen.size:
-        cameras = cameras_from_points(chosen[None], result["p5"], result["p6"],
-                                      result["inverse"])[0]
+        cameras = cameras_from_points(chosen.T[..., None], result["p5"], result["p6"],
+                                      result["inverse"])[..., 0]
+        cameras = np.transpose(cameras, (2, 3, 0, 1))                       # (R, V, 3, 4)
     solutions = []
     for n, r in enumerate(keep):
-        is_real = bool(result["is_real"][0, r])
+        is_real = bool(real[r])
         point = chosen[n]
         camera = cameras[n]
         if is_real:

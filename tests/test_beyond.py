@@ -136,9 +136,23 @@ class TestSelfCalibration:
         K = reference_calibration(random_problem(rng=0).cameras[1])
         np.testing.assert_allclose(K, [[800, 0, 256], [0, 800, 256], [0, 0, 1]], atol=1e-8)
 
+    def test_critical_orbital_rig_raises(self):
+        """The nine-view rig's cameras orbit one axis: two null vectors, no focal length."""
+        from sixpoint import experiments
+        views = experiments.exact_views()[[0, 4, 8]]
+        rig = min(solve_three_views(views),
+                  key=lambda s: np.linalg.norm(s.invariants - experiments.ground_truth()))
+        with pytest.raises(DegenerateConfigurationError, match="2-dimensional null space"):
+            self_calibrate(rig.cameras, (256, 256))
+
     def test_not_positive_raises(self):
-        cameras = np.tile(np.eye(3, 4), (3, 1, 1)) * [[[1], [1], [-1]]]
+        cameras = np.random.default_rng(1).normal(size=(3, 3, 4))   # not from any real camera
         with pytest.raises(DegenerateConfigurationError, match="not positive"):
+            self_calibrate(cameras, (0, 0))
+
+    def test_identical_cameras_are_critical(self):
+        cameras = np.tile(np.eye(3, 4), (3, 1, 1))
+        with pytest.raises(DegenerateConfigurationError, match="critical motion"):
             self_calibrate(cameras, (0, 0))
 
 

@@ -130,16 +130,16 @@ def generate_source() -> str:
         "",
         "",
         "def cubic_coefficients(i_1, i_2, i_3):",
-        '    """``(a1, a2, a3, a4)`` for invariants ``i_j`` of shape (..., 6) -> (..., 4)."""',
+        '    """``(a1, a2, a3, a4)`` for invariants ``i_j`` of shape (6, ...) -> (4, ...)."""',
     ]
     for j in (1, 2, 3):
         unpack = ", ".join(f"i{k}_{j}" for k in range(1, 6))
-        lines.append(f"    {unpack} = (i_{j}[..., k] for k in range(5))")
+        lines.append(f"    {unpack} = (i_{j}[k] for k in range(5))")
     printer = PythonCodePrinter({"standard": "python3"})
     for symbol, expression in replacements:
         lines.append(f"    {symbol} = {printer.doprint(expression)}")
     body = ", ".join(printer.doprint(expression) for expression in reduced)
-    lines.append(f"    return np.stack(np.broadcast_arrays({body}), axis=-1)")
+    lines.append(f"    return np.stack(np.broadcast_arrays({body}))")
     return "\n".join(lines) + "\n"
 
 

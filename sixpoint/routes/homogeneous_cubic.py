@@ -53,13 +53,14 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
 
     Parameters
     ----------
-    coefficients : array_like, shape (..., 4)
-        ``a1 .. a4`` of ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3`` (real).
+    coefficients : array_like, shape (4, ...)
+        ``a1 .. a4`` of ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3`` (real); the trailing axes
+        are the batch.
 
     Returns
     -------
-    roots : ndarray of complex, shape (..., 3, 2)
-        The roots, with multiplicity.
+    roots : ndarray of complex, shape (2, 3, ...)
+        ``x`` and ``t`` of the three roots, with multiplicity.
     valid : ndarray of bool, shape (...)
         False where ``a1 = a4 = 0`` (roots at 0 and infinity both; the cubic is degenerate for
         the solvers) or a coefficient is not finite.
@@ -67,38 +68,35 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
     Examples
     --------
     >>> roots, valid = homogeneous_cubic_roots(np.poly([2.0, -1.0, 0.5]))
-    >>> np.sort((roots[:, 0] / roots[:, 1]).real).round(12) + 0.0, bool(valid)
+    >>> np.sort((roots[0] / roots[1]).real).round(12) + 0.0, bool(valid)
     (array([-1. ,  0.5,  2. ]), True)
     """
     a = np.asarray(coefficients, dtype=float)
     magnitude = np.abs(a)
     with np.errstate(divide="ignore", invalid="ignore"):
-        bound_x = 1 + magnitude[..., 1:].max(axis=-1) / magnitude[..., 0]
-        bound_t = 1 + magnitude[..., :3].max(axis=-1) / magnitude[..., 3]
+        bound_x = 1 + np.maximum(np.maximum(magnitude[1], magnitude[2]), magnitude[3]) / magnitude[0]
+        bound_t = 1 + np.maximum(np.maximum(magnitude[0], magnitude[1]), magnitude[2]) / magnitude[3]
     flip = bound_t < bound_x                                  # solve in t/x instead of x/t
-    ordered = np.where(flip[..., None], a[..., ::-1], a)
-    valid = np.isfinite(a).all(axis=-1) & (ordered[..., 0] != 0)
-    lead = np.where(valid, ordered[..., 0], 1.0)
-    b, c, d = (ordered[..., k] / lead for k in (1, 2, 3))     # z^3 + b z^2 + c z + d
+    ordered = np.where(flip, a[::-1], a)
+    valid = np.isfinite(a).all(axis=0) & (ordered[0] != 0)
+    lead = np.where(valid, ordered[0], 1.0)
+    b, c, d = (ordered[k] / lead for k in (1, 2, 3))          # z^3 + b z^2 + c z + d
     p = c - b * b / 3
-    q = 2 * b ** 3 / 27 - b * c / 3 + d
-    root = np.sqrt(np.asarray(q * q / 4 + p ** 3 / 27, dtype=complex))
+    q = 2 * b * b * b / 27 - b * c / 3 + d
+    root = np.sqrt(np.asarray(q * q / 4 + p * p * p / 27, dtype=complex))
     w = np.where(np.abs(-q / 2 + root) >= np.abs(-q / 2 - root), -q / 2 + root, -q / 2 - root)
     u = w ** (1 / 3)
-    u = u[..., None] * _OMEGA                                 # (..., 3) cube roots
+    u = _OMEGA.reshape((3,) + (1,) * u.ndim) * u              # (3, ...) cube roots
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(u != 0, u - p[..., None] / (3 * u), 0)
-    z = t - b[..., None] / 3
-    bb, cc, dd = b[..., None], c[..., None], d[..., None]
+        t = np.where(u != 0, u - p / (3 * u), 0)
+    z = t - b / 3
     for _ in range(2):                                        # Newton on the monic cubic
-        value = ((z + bb) * z + cc) * z + dd
-        slope = (3 * z + 2 * bb) * z + cc
+        value = ((z + b) * z + c) * z + d
+        slope = (3 * z + 2 * b) * z + c
         with np.errstate(divide="ignore", invalid="ignore"):
             step = np.where(slope != 0, value / slope, 0)
         z = z - step
     ones = np.ones_like(z)
-    pairs = np.where(flip[..., None, None], np.stack([ones, z], axis=-1),
-                     np.stack([z, ones], axis=-1))
-    pairs = pairs / np.max(np.abs(pairs), axis=-1, keepdims=True)
-    pairs = np.where(valid[..., None, None], pairs, np.nan)
-    return pairs, valid
+    pairs = np.where(flip, np.stack([ones, z]), np.stack([z, ones]))
+    pairs = pairs / np.maximum(np.abs(pairs[0]), np.abs(pairs[1]))
+    return np.where(valid, pairs, np.nan), valid

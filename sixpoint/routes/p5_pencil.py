@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._small import norm_first, sum_first
 from ..invariants import point_from_relative_invariants
 
 __all__ = ["QUADRICS", "complement_of_ones", "pencil_cubic", "pencil_points", "route"]
@@ -49,50 +50,50 @@ _COMPLEMENT = complement_of_ones()
 
 
 def _quadric_forms(u, v):
-    """The polar forms ``(B_1(u, v), B_2(u, v))`` of Q1 = I1 I6 - I2 I5, Q2 = I1 I6 - I3 I4."""
-    common = u[..., 0] * v[..., 5] + u[..., 5] * v[..., 0]
-    return (0.5 * (common - u[..., 1] * v[..., 4] - u[..., 4] * v[..., 1]),
-            0.5 * (common - u[..., 2] * v[..., 3] - u[..., 3] * v[..., 2]))
+    """The polar forms ``(B_1(u, v), B_2(u, v))`` of Q1 = I1 I6 - I2 I5, Q2 = I1 I6 - I3 I4,
+    for u, v (6, ...)."""
+    common = u[0] * v[5] + u[5] * v[0]
+    return (0.5 * (common - u[1] * v[4] - u[4] * v[1]),
+            0.5 * (common - u[2] * v[3] - u[3] * v[2]))
 
 
 def _polar_with_ones(v):
-    """``(B_1(1, v), B_2(1, v))``."""
-    return (0.5 * (v[..., 0] + v[..., 5] - v[..., 1] - v[..., 4]),
-            0.5 * (v[..., 0] + v[..., 5] - v[..., 2] - v[..., 3]))
+    """``(B_1(1, v), B_2(1, v))`` for v (6, ...)."""
+    return 0.5 * (v[0] + v[5] - v[1] - v[4]), 0.5 * (v[0] + v[5] - v[2] - v[3])
 
 
 def _apply_reflector(v, block):
-    """``(I - 2 v v^T) block`` for reflectors (..., m) and blocks (..., m, c)."""
-    return block - 2 * v[..., :, None] * np.sum(v[..., :, None] * block, axis=-2)[..., None, :]
+    """``(I - 2 v v^T) block`` for reflectors v (m, ...) and blocks (m, c, ...)."""
+    return block - 2 * v[:, None] * sum_first(v[:, None] * block)[None]
 
 
-def _null_space_3x5(rows: np.ndarray) -> np.ndarray:
-    """Orthonormal null spaces (..., 5, 2) of (..., 3, 5) matrices, by Householder QR of the
-    transpose (vectorised; the last two columns of Q)."""
-    a = np.swapaxes(rows, -1, -2).copy()                 # (..., 5, 3)
+def _null_space_3x5(columns: np.ndarray) -> np.ndarray:
+    """Orthonormal null spaces (5, 2, ...) of 3 x 5 matrices given transposed, as (5, 3, ...),
+    by Householder QR (the last two columns of Q)."""
+    a = np.array(columns, dtype=float)
     reflectors = []
     for k in range(3):
-        x = a[..., k:, k]
-        norm = np.linalg.norm(x, axis=-1)
-        alpha = -np.where(x[..., 0] >= 0, 1.0, -1.0) * norm
+        x = a[k:, k]
+        norm = norm_first(x)
         v = x.copy()
-        v[..., 0] -= alpha
-        length = np.linalg.norm(v, axis=-1, keepdims=True)
+        v[0] += np.where(x[0] >= 0, 1.0, -1.0) * norm           # x - alpha e1
+        length = norm_first(v)
         v = np.divide(v, length, out=np.zeros_like(v), where=length > 0)
-        a[..., k:, k:] = _apply_reflector(v, a[..., k:, k:])
+        if k < 2:
+            a[k:, k + 1:] = _apply_reflector(v, a[k:, k + 1:])
         reflectors.append(v)
-    basis = np.zeros(rows.shape[:-2] + (5, 2))
-    basis[..., 3, 0] = basis[..., 4, 1] = 1.0
+    basis = np.zeros((5, 2) + columns.shape[2:])
+    basis[3, 0] = basis[4, 1] = 1.0
     for k in (2, 1, 0):
-        basis[..., k:, :] = _apply_reflector(reflectors[k], basis[..., k:, :])
+        basis[k:] = _apply_reflector(reflectors[k], basis[k:])
     return basis
 
 
 def pencil_cubic(invariants: np.ndarray):
     """The binary cubic in ``(m1 : m2)`` and the pencil directions.
 
-    ``invariants`` : (..., 3, 6) -> coefficients (..., 4) of ``m1^3, m1^2 m2, m1 m2^2, m2^3``
-    and the directions ``n1, n2`` as (..., 2, 6).
+    ``invariants`` : (6, 3, ...) (components, views, batch) -> coefficients (4, ...) of
+    ``m1^3, m1^2 m2, m1 m2^2, m2^3`` and the directions ``n1, n2`` as (6, 2, ...).
 
     Examples
     --------
@@ -100,16 +101,15 @@ def pencil_cubic(invariants: np.ndarray):
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0)
     >>> _, _, _, i = view_invariants(problem.views)
-    >>> cubic, directions = pencil_cubic(i)
+    >>> cubic, directions = pencil_cubic(i.T)
     >>> cubic.shape, directions.shape
-    ((4,), (2, 6))
+    ((4,), (6, 2))
     """
-    shape = invariants.shape[:-2]
-    reduced = (invariants.reshape(-1, 6) @ _COMPLEMENT).reshape(shape + (3, 5))
-    null = _null_space_3x5(reduced)                                       # (..., 5, 2)
-    directions = (np.swapaxes(null, -1, -2).reshape(-1, 5) @ _COMPLEMENT.T).reshape(
-        shape + (2, 6))
-    n1, n2 = directions[..., 0, :], directions[..., 1, :]
+    batch = invariants.shape[2:]
+    reduced = np.tensordot(_COMPLEMENT.T, invariants, axes=1)           # (5, 3, ...)
+    null = _null_space_3x5(reduced).reshape(5, -1)                       # (5, 2 ...)
+    directions = (_COMPLEMENT @ null).reshape((6, 2) + batch)
+    n1, n2 = directions[:, 0], directions[:, 1]
     g11, g12, g22 = _quadric_forms(n1, n1), _quadric_forms(n1, n2), _quadric_forms(n2, n2)
     l1, l2 = _polar_with_ones(n1), _polar_with_ones(n2)
     cubic = 0.0
@@ -118,12 +118,12 @@ def pencil_cubic(invariants: np.ndarray):
         a11, a12, a22 = g11[k], g12[k], g22[k]
         b1, b2 = l1[1 - k], l2[1 - k]
         cubic = cubic + sign * np.stack([a11 * b1, a11 * b2 + 2 * a12 * b1,
-                                         2 * a12 * b2 + a22 * b1, a22 * b2], axis=-1)
+                                         2 * a12 * b2 + a22 * b1, a22 * b2])
     return cubic, directions
 
 
 def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
-    """Points ``(X, Y, Z, T)`` (..., 3, 4) for the cubic's roots (..., 3, 2).
+    """Points ``(X, Y, Z, T)`` (4, 3, ...) for the cubic's roots (2, 3, ...).
 
     Examples
     --------
@@ -132,22 +132,21 @@ def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> problem = random_problem(rng=0)
     >>> _, _, _, i = view_invariants(problem.views)
-    >>> cubic, directions = pencil_cubic(i)
+    >>> cubic, directions = pencil_cubic(i.T)
     >>> pencil_points(homogeneous_cubic_roots(cubic)[0], directions).shape
-    (3, 4)
+    (4, 3)
     """
-    q = roots[..., :, 0, None] * directions[..., None, 0, :] \
-        + roots[..., :, 1, None] * directions[..., None, 1, :]           # (..., 3, 6)
-    quadric = np.stack(_quadric_forms(q, q), axis=-1)                     # Q_k(q)
-    polar = np.stack(_polar_with_ones(q), axis=-1)                        # B_k(1, q)
-    k = np.argmax(np.abs(polar), axis=-1)[..., None]
+    q = roots[0][None] * directions[:, 0, None] + roots[1][None] * directions[:, 1, None]
+    quadric = _quadric_forms(q, q)                                        # Q_k(q), (3, ...)
+    polar = _polar_with_ones(q)                                           # B_k(1, q)
+    first = np.abs(polar[0]) >= np.abs(polar[1])
     with np.errstate(divide="ignore", invalid="ignore"):
-        a = -np.take_along_axis(quadric, k, -1) / (2 * np.take_along_axis(polar, k, -1))
+        a = -np.where(first, quadric[0], quadric[1]) / (2 * np.where(first, polar[0], polar[1]))
     return point_from_relative_invariants(a + q)
 
 
 def route(invariants: np.ndarray):
-    """``(cubic coefficients (..., 4), back-substitution)`` of this route for (..., 3, 6).
+    """``(cubic coefficients (4, ...), back-substitution)`` of this route for (6, 3, ...).
 
     Examples
     --------
@@ -157,10 +156,10 @@ def route(invariants: np.ndarray):
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
     >>> _, _, _, i = view_invariants(problem.views)
-    >>> cubic, back = route(i)
+    >>> cubic, back = route(i.T)
     >>> points = back(homogeneous_cubic_roots(cubic)[0])
     >>> truth = space_canonical_point(problem.points)
-    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real) < 1e-8)
+    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.T.real) < 1e-8)
     True
     """
     cubic, directions = pencil_cubic(invariants)

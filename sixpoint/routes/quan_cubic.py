@@ -31,7 +31,7 @@ __all__ = ["resultant_coefficients", "h_coefficients", "parasite_coefficients", 
 def resultant_coefficients(ia, ib) -> np.ndarray:
     """``e1 .. e7`` of ``Res_Z(F_a, F_b)`` in the monomial order of eq. (7).
 
-    ``ia``, ``ib`` : (..., 6) invariants of two images -> (..., 7), coefficients of
+    ``ia``, ``ib`` : (6, ...) invariants of two images -> (7, ...), coefficients of
     ``X^2Y, XY^2, XYT, X^2T, XT^2, Y^2T, YT^2``; they sum to zero.
 
     Examples
@@ -40,8 +40,7 @@ def resultant_coefficients(ia, ib) -> np.ndarray:
     >>> e.shape, bool(abs(e.sum()) < 1e-12)
     ((7,), True)
     """
-    ia = np.moveaxis(np.asarray(ia), -1, 0)
-    ib = np.moveaxis(np.asarray(ib), -1, 0)
+    ia, ib = np.asarray(ia), np.asarray(ib)
 
     def minor(p, q):  # i_p^(a) i_q^(b) - i_p^(b) i_q^(a)
         return ia[p - 1] * ib[q - 1] - ib[p - 1] * ia[q - 1]
@@ -49,11 +48,12 @@ def resultant_coefficients(ia, ib) -> np.ndarray:
     return np.stack([
         minor(2, 1), minor(4, 1), minor(2, 5) + minor(4, 3) + minor(6, 1),
         minor(2, 3), minor(6, 3), minor(4, 5), minor(6, 5),
-    ], axis=-1)
+    ])
 
 
 def h_coefficients(e_1, e_2) -> tuple[np.ndarray, np.ndarray]:
-    """``(c1 .. c4)`` and ``(d1 .. d3)`` of H (eq. 10) from ``e^(1)``, ``e^(2)`` (..., 7).
+    """``(c1 .. c4)`` (4, ...) and ``(d1 .. d3)`` (3, ...) of H (eq. 10) from ``e^(1)``,
+    ``e^(2)`` (7, ...).
 
     Examples
     --------
@@ -61,45 +61,46 @@ def h_coefficients(e_1, e_2) -> tuple[np.ndarray, np.ndarray]:
     >>> c.shape, d.shape
     ((4,), (3,))
     """
-    e1 = np.moveaxis(np.asarray(e_1), -1, 0)  # e1[k] is e_{k+1}^(1)
-    e2 = np.moveaxis(np.asarray(e_2), -1, 0)  # e2[k] is e_{k+1}^(2)
+    e1 = np.asarray(e_1)  # e1[k] is e_{k+1}^(1)
+    e2 = np.asarray(e_2)  # e2[k] is e_{k+1}^(2)
     c = np.stack([
         e2[1] * e1[0] - e2[0] * e1[1],                                    # c1
         e2[5] * e1[0] - e2[2] * e1[1] + e2[1] * e1[2] - e2[0] * e1[5],    # c2
         e2[5] * e1[2] - e2[6] * e1[1] - e2[2] * e1[5] + e2[1] * e1[6],    # c3
         e2[5] * e1[6] - e2[6] * e1[5],                                    # c4
-    ], axis=-1)
+    ])
     d = np.stack([
         e2[1] * e1[3] - e2[3] * e1[1],                                    # d1
         e2[1] * e1[4] + e2[5] * e1[3] - e2[4] * e1[1] - e2[3] * e1[5],    # d2
         -e2[4] * e1[5] + e2[5] * e1[4],                                   # d3
-    ], axis=-1)
+    ])
     return c, d
 
 
 def parasite_coefficients(i) -> np.ndarray:
-    """``b1 .. b3`` of the parasite quadratic of the common image (corrected, see above).
+    """``b1 .. b3`` (3, ...) of the parasite quadratic of the common image (corrected, see
+    above), from its invariants (6, ...).
 
     Examples
     --------
     >>> parasite_coefficients([1.0, 2.0, 3.0, 4.0, 5.0, -15.0]).tolist()
     [2.0, -17.0, -75.0]
     """
-    i1, i2, i3, i4, i5, i6 = np.moveaxis(np.asarray(i), -1, 0)
-    return np.stack([i1 * i2, i1 * i6 + i2 * i5 - i3 * i4, i5 * i6], axis=-1)
+    i1, i2, i3, i4, i5, i6 = np.asarray(i)
+    return np.stack([i1 * i2, i1 * i6 + i2 * i5 - i3 * i4, i5 * i6])
 
 
 def _homogeneous(coefficients, x, t):
-    degree = coefficients.shape[-1] - 1
-    return sum(coefficients[..., k, None] * x ** (degree - k) * t ** k
+    degree = coefficients.shape[0] - 1
+    return sum(coefficients[k] * x ** (degree - k) * t ** k
                for k in range(degree + 1))
 
 
 def route(invariants: np.ndarray):
-    """``(cubic coefficients (..., 4), back-substitution)`` of the paper's route.
+    """``(cubic coefficients (4, ...), back-substitution)`` of the paper's route.
 
-    ``invariants`` : (..., 3, 6).  The back-substitution maps roots ``(X, T)`` (..., 3, 2) to
-    points ``(X, Y, Z, T)`` (..., 3, 4) by (10) and (4)-(6).
+    ``invariants`` : (6, 3, ...) (components, views, batch).  The back-substitution maps roots
+    ``(X, T)`` (2, 3, ...) to points ``(X, Y, Z, T)`` (4, 3, ...) by (10) and (4)-(6).
 
     Examples
     --------
@@ -109,29 +110,29 @@ def route(invariants: np.ndarray):
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
     >>> _, _, _, i = view_invariants(problem.views)
-    >>> cubic, back = route(i)
+    >>> cubic, back = route(i.T)
     >>> points = back(homogeneous_cubic_roots(cubic)[0])
     >>> truth = space_canonical_point(problem.points)
-    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.real) < 1e-6)
+    >>> bool(min(np.linalg.norm(p / p[3] - truth / truth[3]) for p in points.T.real) < 1e-6)
     True
     """
-    i_1, i_2, i_3 = (invariants[..., j, :] for j in range(3))
-    a = cubic_coefficients(i_1[..., :5], i_2[..., :5], i_3[..., :5])
+    i_1, i_2, i_3 = (invariants[:, j] for j in range(3))
+    a = cubic_coefficients(i_1[:5], i_2[:5], i_3[:5])
     c, d = h_coefficients(resultant_coefficients(i_1, i_2), resultant_coefficients(i_2, i_3))
 
     def points(roots):
-        x, t = roots[..., 0], roots[..., 1]
+        x, t = roots[0], roots[1]                                             # (3, ...)
         with np.errstate(divide="ignore", invalid="ignore"):
             # (10): c(X, T) Y + X T d(X, T) = 0
-            y = -x * t * _homogeneous(d, x, t) / _homogeneous(c, x, t)
+            y = -x * t * _homogeneous(d[:, None], x, t) / _homogeneous(c[:, None], x, t)
             # (4)-(6): Z (i2 X + i4 Y + i6 T) = -(i1 XY + i3 XT + i5 YT), largest denominator
-            i = invariants[..., None, :, :]                                  # (..., 1, 3, 6)
-            xs, ys, ts = x[..., None], y[..., None], t[..., None]
-            denominators = i[..., 1] * xs + i[..., 3] * ys + i[..., 5] * ts    # (..., 3, 3)
-            numerators = i[..., 0] * xs * ys + i[..., 2] * xs * ts + i[..., 4] * ys * ts
-            j = np.argmax(np.abs(denominators), axis=-1)[..., None]
-            z = -(np.take_along_axis(numerators, j, -1) / np.take_along_axis(denominators, j, -1))[..., 0]
-        point = np.stack([x, y, z, t], axis=-1)
-        return point / np.linalg.norm(point, axis=-1, keepdims=True)
+            i = invariants[:, :, None]                                       # (6, 3, 1, ...)
+            denominators = i[1] * x + i[3] * y + i[5] * t                    # (views, roots, ...)
+            numerators = i[0] * x * y + i[2] * x * t + i[4] * y * t
+            best = np.argmax(np.abs(denominators), axis=0)[None]
+            z = -(np.take_along_axis(numerators, best, 0)
+                  / np.take_along_axis(denominators, best, 0))[0]
+        point = np.stack([x, y, z, t])
+        return point / np.sqrt(sum(np.abs(c) ** 2 for c in point))
 
     return a, points
