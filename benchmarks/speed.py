@@ -74,7 +74,7 @@ def main(argv=None):
     while n <= args.max_n:
         views = generic_views(n)
         solve_three_views_batch(views[:10])
-        elapsed = best_time(lambda: solve_three_views_batch(views), 1 if n >= 10 ** 5 else args.repeat)
+        elapsed = best_time(lambda: solve_three_views_batch(views), args.repeat)
         tracemalloc.start()
         solve_three_views_batch(views)
         _, peak = tracemalloc.get_traced_memory()
