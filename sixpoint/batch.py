@@ -4,9 +4,10 @@ This is the one formulation of the solver: :func:`sixpoint.solve_three_views` ru
 batch of one.  Per problem and view, the canonical coordinates of points 5 and 6 come from the
 Appendix's determinants in closed form; the route (:mod:`sixpoint.routes.p5_pencil` or
 :mod:`sixpoint.routes.quan_cubic`) gives a binary cubic and a back-substitution; the cubic's
-roots come in closed form (:mod:`sixpoint.routes.homogeneous_cubic`); Newton steps polish each
-root (:mod:`sixpoint.polish`); the cameras follow by Sec. V-A.  Large batches are processed in
-chunks, which bounds the memory of the temporaries.
+roots come in closed form (:mod:`sixpoint.routes.homogeneous_cubic`); on the paper's route Newton
+steps polish each root (:mod:`sixpoint.polish`, :data:`POLISH_STEPS`); the cameras follow by
+Sec. V-A.  Arrays are components first and problems last (:mod:`sixpoint._small`), and large
+batches are processed in chunks that stay in cache, which also bounds the temporaries' memory.
 """
 
 from __future__ import annotations
@@ -149,12 +150,12 @@ def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
     The kernel's arrays are components first, batch last (see :mod:`sixpoint._small`):
     ``points[k, c, v, n]`` is coordinate ``c`` of point ``k`` in view ``v`` of problem ``n``
     (:func:`kernel_layout` makes it from the usual (N, 3, 6, 2|3)).  With
-    ``complex_roots=False`` only the real roots are polished (in real arithmetic, the batch
-    solver's case); the complex ones are returned unpolished.
+    ``complex_roots=False`` only the real roots are back-substituted and polished, in real
+    arithmetic (the batch solver's case); the complex ones come back as a finite stand-in.
 
-    Returns a dict of arrays: ``points`` (4, 3, N) polished roots (complex), ``is_real``
-    (3, N), ``degenerate`` (N,), ``invariants`` (6, 3, N), ``p5``, ``p6`` (3, 3, N) and
-    ``inverse`` (3, 3, 3, N).
+    Returns a dict of arrays: ``points`` (4, 3, N) the roots (real with ``complex_roots=False``),
+    ``is_real`` (3, N), ``degenerate`` (N,), ``invariants`` (6, 3, N), ``p5``, ``p6`` (3, 3, N)
+    and ``inverse`` (3, 3, 3, N).
 
     Examples
     --------

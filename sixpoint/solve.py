@@ -97,8 +97,9 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
 
     Each view's points 1-4 go to the canonical basis of P^2 (plane collineation), giving the
     relative invariants of relation (3); the three relations are solved for ``X : Y : Z : T``
-    of point 6 in the frame of points 1-5 (at most three solutions), each root is polished by
-    Newton steps on (4)-(6), and the cameras follow by Sec. V-A.
+    of point 6 in the frame of points 1-5 (at most three solutions), the paper's route polishes
+    each root by Newton steps on (4)-(6) (:data:`sixpoint.batch.POLISH_STEPS`), and the cameras
+    follow by Sec. V-A.
 
     Parameters
     ----------
