@@ -188,11 +188,13 @@ def _kernel(points, method, complex_roots, with_inverse):
     is_real = np.all(np.abs(roots.imag) <= REAL_TOLERANCE, axis=0)    # (3, N)
     if complex_roots:
         found = back_substitute(np.where(is_real, roots.real + 0j, roots))   # (4, 3, N)
-    else:  # the real roots only, in real arithmetic (the others get a finite stand-in)
-        found = np.where(is_real, back_substitute(np.where(is_real, roots.real, 1.0)), 1.0)
-    polished = polish_points(found, invariants, POLISH_STEPS[method])
-    degenerate |= ~valid | ~np.all(np.isfinite(polished), axis=(0, 1))
-    return {"points": polished, "is_real": is_real & ~degenerate, "degenerate": degenerate,
+    else:  # the real roots only, in real arithmetic (the others get a stand-in, ignored)
+        found = back_substitute(np.where(is_real, roots.real, 1.0))
+    if POLISH_STEPS[method]:
+        found = polish_points(found, invariants, POLISH_STEPS[method])
+    finite = np.all(np.isfinite(found), axis=0) | (False if complex_roots else ~is_real)
+    degenerate |= ~valid | ~np.all(finite, axis=0)
+    return {"points": found, "is_real": is_real & ~degenerate, "degenerate": degenerate,
             "invariants": invariants, "p5": p5, "p6": p6, "inverse": inverse}
 
 
