@@ -52,8 +52,8 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     """Closed-form plane collineations of points 1-4, components first.
 
     ``points`` (6, 3, ...): six homogeneous image points per view (the trailing axes are the
-    batch, e.g. views and problems).  Returns ``p5``, ``p6`` (3, ...) unit-norm canonical
-    coordinates, ``inverse`` (3, 3, ...) the Appendix's ``A^-1`` in the caller's coordinates
+    batch, e.g. views and problems).  Returns ``p5``, ``p6`` (3, ...) the canonical coordinates
+    (up to scale), ``inverse`` (3, 3, ...) the Appendix's ``A^-1`` in the caller's coordinates
     (None unless ``with_inverse``), and ``bad`` (...) flags: a point at infinity, two
     coincident points, or three collinear basis points.
 
@@ -72,12 +72,13 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
                              * np.maximum(np.abs(x), np.abs(y)), axis=0)
         safe_w = np.where(w != 0, w, 1.0)
         x, y = x / safe_w, y / safe_w                                      # Euclidean
-    # normalised frame (centroid at 0, mean distance 1) for the determinants' conditioning
+    # normalised frame (centroid at 0, RMS distance 1) for the determinants' conditioning
     nx, ny = x - sum_first(x) / 6, y - sum_first(y) / 6
-    spread = sum_first(np.sqrt(nx * nx + ny * ny)) / 6
-    spread = np.where(spread > 0, spread, 1.0)
-    nx /= spread
-    ny /= spread
+    radius = nx * nx + ny * ny
+    spread = sum_first(radius) / 6
+    scale = np.where(spread > 0, 1 / np.sqrt(spread), 1.0)
+    nx *= scale
+    ny *= scale
     if not with_inverse:
         del x, y                                                           # bound the memory
     closest = np.full(nx.shape[1:], np.inf)                                # over all pairs
@@ -85,19 +86,19 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
         dx, dy = nx[a + 1:] - nx[a], ny[a + 1:] - ny[a]
         closest = np.minimum(closest, np.min(dx * dx + dy * dy, axis=0))
     coincident = closest < 1e-14
-    length = np.sqrt(nx * nx + ny * ny + 1)                                # |(nx, ny, 1)|
+    radius *= scale * scale
+    radius += 1                                                            # |(nx, ny, 1)|^2
     l1, l2, l3 = _det2(nx, ny, 3, 1, 2), _det2(nx, ny, 0, 3, 2), _det2(nx, ny, 0, 1, 3)
     l0 = _det2(nx, ny, 0, 1, 2)                                            # Δ123
     # three collinear basis points: a determinant of unit rows below the tolerance
-    unit = [abs(d) / (length[i] * length[j] * length[k]) for d, (i, j, k) in
+    unit = [d * d / (radius[i] * radius[j] * radius[k]) for d, (i, j, k) in
             ((l0, (0, 1, 2)), (l3, (0, 1, 3)), (l2, (0, 2, 3)), (l1, (1, 2, 3)))]
     collinear = np.minimum(np.minimum(unit[0], unit[1]), np.minimum(unit[2], unit[3])) \
-        < RELATIVE_TOLERANCE
-    with np.errstate(divide="ignore", invalid="ignore"):
-        # Appendix: point p -> (Δp23 / Δ423, Δ1p3 / Δ143, Δ12p / Δ124)
-        canonical = [np.stack([_det2(nx, ny, p, 1, 2) / l1, _det2(nx, ny, 0, p, 2) / l2,
-                               _det2(nx, ny, 0, 1, p) / l3]) for p in (4, 5)]
-    canonical = [c / norm_first(c) for c in canonical]
+        < RELATIVE_TOLERANCE ** 2
+    # Appendix: point p -> (Δp23 / Δ423, Δ1p3 / Δ143, Δ12p / Δ124), here times Δ423 Δ143 Δ124
+    m1, m2, m3 = l2 * l3, l1 * l3, l1 * l2
+    p5, p6 = (np.stack([_det2(nx, ny, p, 1, 2) * m1, _det2(nx, ny, 0, p, 2) * m2,
+                        _det2(nx, ny, 0, 1, p) * m3]) for p in (4, 5))
     inverse = None
     if with_inverse:
         # Appendix: A^-1 = (q1 Δ423, q2 Δ143, q3 Δ124); the normalising similarity cancels
@@ -105,7 +106,7 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
         ones = np.ones_like(x[0])
         inverse = np.stack([np.stack([x[k] * l, y[k] * l, ones * l], axis=0)
                             for k, l in enumerate((l1, l2, l3))], axis=1)
-    return canonical[0], canonical[1], inverse, at_infinity | coincident | collinear
+    return p5, p6, inverse, at_infinity | coincident | collinear
 
 
 def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
@@ -174,7 +175,8 @@ _PLACEHOLDER = (np.eye(3, 6) + 0.1).T[..., None]   # invariants that keep degene
 
 def _kernel(points, method, complex_roots, with_inverse):
     p5, p6, inverse, bad = canonical_views(points, with_inverse)      # (3, V, N), (V, N)
-    invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6))
+    invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6),
+                                                     signed=False)
     gram = sum_first(invariants[:, :, None] * invariants[:, None, :])  # (V, V, N)
     det = (gram[0, 0] * (gram[1, 1] * gram[2, 2] - gram[1, 2] ** 2)
            - gram[0, 1] * (gram[0, 1] * gram[2, 2] - gram[1, 2] * gram[0, 2])
@@ -238,19 +240,20 @@ def _sort_roots(key, arrays):
     key, arrays = key.copy(), [a.copy() for a in arrays]
     for a, b in ((0, 1), (1, 2), (0, 1)):
         swap = key[b] < key[a]
-        for array in [key] + arrays:
-            first, second = array[a].copy(), array[b].copy()
-            array[a], array[b] = np.where(swap, second, first), np.where(swap, first, second)
+        for array in [key] + arrays:   # both sides are built before either is assigned
+            array[a], array[b] = (np.where(swap, array[b], array[a]),
+                                  np.where(swap, array[a], array[b]))
     return arrays
 
 
 def _collect(result, usable, return_cameras):
     real = result["is_real"] & usable                                    # (3, n)
     point = result["points"].real                                        # (4, 3, n)
-    largest = point[0]
-    for component in point[1:]:
-        largest = np.where(np.abs(component) > np.abs(largest), component, largest)
-    point = point * np.where(largest < 0, -1.0, 1.0)
+    if return_cameras:                                 # the sign of the point fixes the cameras'
+        largest = point[0]
+        for component in point[1:]:
+            largest = np.where(np.abs(component) > np.abs(largest), component, largest)
+        point = point * np.where(largest < 0, -1.0, 1.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         invariants = np.where(real, point[:3] / point[3], np.nan)        # (3, 3, n)
     key = np.where(real, invariants[0], np.inf)

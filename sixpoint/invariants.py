@@ -196,9 +196,10 @@ def invariants_from_coordinates(p5, p6) -> np.ndarray:
     ])
 
 
-def normalize_relative_invariants(invariants):
+def normalize_relative_invariants(invariants, signed: bool = True):
     """Scale relative invariants (6, ...) to unit norm with their largest-magnitude entry
-    positive; returns them and a mask (...) of the all-zero (undefined) ones.
+    positive (only to unit norm with ``signed=False``, as the solver needs no sign); returns
+    them and a mask (...) of the all-zero (undefined) ones.
 
     Examples
     --------
@@ -208,11 +209,13 @@ def normalize_relative_invariants(invariants):
     """
     invariants = np.asarray(invariants, dtype=float)
     norm = np.sqrt(sum(component * component for component in invariants))
-    largest = invariants[0]
-    for component in invariants[1:]:
-        largest = np.where(np.abs(component) > np.abs(largest), component, largest)
+    if signed:
+        largest = invariants[0]
+        for component in invariants[1:]:
+            largest = np.where(np.abs(component) > np.abs(largest), component, largest)
+        norm = np.where(largest < 0, -norm, norm)
     with np.errstate(divide="ignore", invalid="ignore"):
-        unit = invariants / np.where(largest < 0, -norm, norm)
+        unit = invariants / norm
     return unit, norm == 0
 
 
@@ -341,8 +344,6 @@ def relation_residual(space_inv, image_inv):
 
 _PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
 _INDEX = {pair: m for m, pair in enumerate(_PAIRS)} | {pair[::-1]: m for m, pair in enumerate(_PAIRS)}
-#: column k of P P^T as indices into (I1 .. I6, P_0^2 .. P_3^2)
-_COLUMNS = np.array([[6 + k if m == k else _INDEX[k, m] for m in range(4)] for k in range(4)])
 
 
 def point_from_relative_invariants(relative) -> np.ndarray:
@@ -369,7 +370,7 @@ def point_from_relative_invariants(relative) -> np.ndarray:
     """
     relative = np.asarray(relative)
     conj = np.conj if np.iscomplexobj(relative) else (lambda value: value)
-    squares = []
+    squares, magnitude = [], []
     with np.errstate(divide="ignore", invalid="ignore"):
         for k in range(4):
             numerator = denominator = 0
@@ -377,13 +378,14 @@ def point_from_relative_invariants(relative) -> np.ndarray:
                 d = conj(relative[_INDEX[a, b]])
                 numerator = numerator + relative[_INDEX[k, a]] * relative[_INDEX[k, b]] * d
                 denominator = denominator + (relative[_INDEX[a, b]] * d).real
-            squares.append(numerator / denominator)
-    magnitude = [np.abs(square) for square in squares]
-    magnitude = [np.where(np.isfinite(m), m, -1.0) for m in magnitude]
-    best, largest = np.zeros(np.shape(magnitude[0]), dtype=np.intp), magnitude[0]
-    for k in range(1, 4):
-        better = magnitude[k] > largest
-        best, largest = np.where(better, k, best), np.where(better, magnitude[k], largest)
-    columns = np.moveaxis(_COLUMNS[best], -1, 0)                              # (4, ...)
-    point = np.take_along_axis(np.concatenate([relative, np.stack(squares)]), columns, 0)
+            square = numerator / denominator                                  # P_k^2
+            finite = np.isfinite(square)
+            squares.append(np.where(finite, square, 0))
+            magnitude.append(np.where(finite, np.abs(square), -1.0))
+    m0, m1, m2, m3 = magnitude
+    top01, top23 = np.maximum(m0, m1), np.maximum(m2, m3)
+    pick = [m0 >= np.maximum(m1, top23), (m1 > m0) & (m1 >= top23),        # the first k with
+            (m2 > top01) & (m2 >= m3), m3 > np.maximum(top01, m2)]          # the largest P_k^2
+    point = np.stack([sum(pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
+                          for k in range(4)) for m in range(4)])            # its column
     return point / np.sqrt(sum((c * conj(c)).real for c in point))
