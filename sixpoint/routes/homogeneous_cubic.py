@@ -84,8 +84,10 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
     p = c - b * b / 3
     q = 2 * b * b * b / 27 - b * c / 3 + d
     root = np.sqrt(np.asarray(q * q / 4 + p * p * p / 27, dtype=complex))
-    w = np.where(np.abs(-q / 2 + root) >= np.abs(-q / 2 - root), -q / 2 + root, -q / 2 - root)
-    u = w ** (1 / 3)
+    w = -q / 2 + np.where(q <= 0, root, -root)   # the larger of -q/2 +- root (no cancellation)
+    modulus, angle = np.cbrt(np.abs(w)), np.angle(w) / 3
+    u = np.empty(w.shape, dtype=complex)               # the principal cube root, in polar form
+    u.real, u.imag = modulus * np.cos(angle), modulus * np.sin(angle)
     u = _OMEGA.reshape((3,) + (1,) * u.ndim) * u              # (3, ...) cube roots
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(u != 0, u - p / (3 * u), 0)
@@ -96,7 +98,7 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
         with np.errstate(divide="ignore", invalid="ignore"):
             step = np.where(slope != 0, value / slope, 0)
         z = z - step
-    ones = np.ones_like(z)
-    pairs = np.where(flip, np.stack([ones, z]), np.stack([z, ones]))
-    pairs = pairs / np.maximum(np.abs(pairs[0]), np.abs(pairs[1]))
+    scale = 1 / np.maximum(np.abs(z), 1)                      # to max(|x|, |t|) = 1
+    z, scale = z * scale, scale + 0j
+    pairs = np.where(flip, np.stack([scale, z]), np.stack([z, scale]))
     return np.where(valid, pairs, np.nan), valid
