@@ -318,8 +318,9 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
     array = _as_real_array(views, "views", allow_nonfinite=True)
     if array.ndim != 4 or array.shape[1:3] != (3, 6) or array.shape[3] not in (2, 3):
         raise ValueError(f"`views` must have shape (N, 3, 6, 2) or (N, 3, 6, 3), got {array.shape}")
-    parts = [_solve_chunk(array[start:start + _CHUNK], method, return_cameras)
-             for start in range(0, len(array), _CHUNK)] or [
+    bounds = np.linspace(0, len(array), -(-len(array) // _CHUNK) + 1).round().astype(int)
+    parts = [_solve_chunk(array[start:stop], method, return_cameras)
+             for start, stop in zip(bounds[:-1], bounds[1:])] or [
         (np.empty((0, 3, 3)), np.empty(0, int), np.empty(0, bool),
          np.empty((0, 3, 3, 3, 4)) if return_cameras else None)]
     invariants, counts, degenerate, cameras = (
