@@ -35,10 +35,11 @@ def solve3(matrix, rhs):
 
 
 def sum_first(a):
-    """Sum over the short leading axis, row by row."""
+    """Sum over the short leading axis, row by row (an array, or a sequence of arrays); unlike
+    the built-in ``sum`` no pass adds the start value 0."""
     total = a[0]
-    for k in range(1, a.shape[0]):
-        total = total + a[k]
+    for item in a[1:]:
+        total = total + item
     return total
 
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._small import cross, dot, norm_first
+from ._small import cross, dot, norm_first, sum_first
 
 __all__ = ["camera_scale", "paper_camera_scales", "canonical_camera", "pixel_camera"]
 
@@ -102,5 +102,5 @@ def pixel_camera(camera, inverse_collineation) -> np.ndarray:
     1.0
     """
     inverse, camera = np.asarray(inverse_collineation), np.asarray(camera)
-    pixel = sum(inverse[:, m, None] * camera[m][None] for m in range(3))   # (3, 4, ...)
+    pixel = sum_first([inverse[:, m, None] * camera[m][None] for m in range(3)])  # (3, 4, ...)
     return pixel / norm_first(pixel.reshape((12,) + pixel.shape[2:]))

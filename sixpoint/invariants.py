@@ -23,6 +23,7 @@ from ._validation import (
     check_distinct,
     check_finite_points,
 )
+from ._small import sum_first
 from .collineations import plane_collineation_checked, space_collineation_checked
 
 __all__ = [
@@ -208,7 +209,7 @@ def normalize_relative_invariants(invariants, signed: bool = True):
     ([0.0, -0.6, 0.0, 0.0, 0.0, 0.8], [False, True])
     """
     invariants = np.asarray(invariants, dtype=float)
-    norm = np.sqrt(sum(component * component for component in invariants))
+    norm = np.sqrt(sum_first([component * component for component in invariants]))
     if signed:
         largest = invariants[0]
         for component in invariants[1:]:
@@ -370,15 +371,14 @@ def point_from_relative_invariants(relative) -> np.ndarray:
     """
     relative = np.asarray(relative)
     conj = np.conj if np.iscomplexobj(relative) else (lambda value: value)
+    weights = [(r * conj(r)).real for r in relative]                          # |P_a P_b|^2
     squares, magnitude = [], []
     with np.errstate(divide="ignore", invalid="ignore"):
         for k in range(4):
-            numerator = denominator = 0
-            for a, b in ((a, b) for a, b in _PAIRS if k not in (a, b)):
-                d = conj(relative[_INDEX[a, b]])
-                numerator = numerator + relative[_INDEX[k, a]] * relative[_INDEX[k, b]] * d
-                denominator = denominator + (relative[_INDEX[a, b]] * d).real
-            square = numerator / denominator                                  # P_k^2
+            others = [(a, b) for a, b in _PAIRS if k not in (a, b)]
+            numerator = sum_first([relative[_INDEX[k, a]] * relative[_INDEX[k, b]]
+                                   * conj(relative[_INDEX[a, b]]) for a, b in others])
+            square = numerator / sum_first([weights[_INDEX[a, b]] for a, b in others])  # P_k^2
             finite = np.isfinite(square)
             squares.append(np.where(finite, square, 0))
             magnitude.append(np.where(finite, np.abs(square), -1.0))
@@ -386,6 +386,6 @@ def point_from_relative_invariants(relative) -> np.ndarray:
     top01, top23 = np.maximum(m0, m1), np.maximum(m2, m3)
     pick = [m0 >= np.maximum(m1, top23), (m1 > m0) & (m1 >= top23),        # the first k with
             (m2 > top01) & (m2 >= m3), m3 > np.maximum(top01, m2)]          # the largest P_k^2
-    point = np.stack([sum(pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
-                          for k in range(4)) for m in range(4)])            # its column
-    return point / np.sqrt(sum((c * conj(c)).real for c in point))
+    point = np.stack([sum_first([pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
+                                 for k in range(4)]) for m in range(4)])            # its column
+    return point / np.sqrt(sum_first([(c * conj(c)).real for c in point]))

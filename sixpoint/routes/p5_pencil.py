@@ -62,9 +62,9 @@ def _polar_with_ones(v):
     return 0.5 * (v[0] + v[5] - v[1] - v[4]), 0.5 * (v[0] + v[5] - v[2] - v[3])
 
 
-def _apply_reflector(v, block):
-    """``(I - 2 v v^T) block`` for reflectors v (m, ...) and blocks (m, c, ...)."""
-    return block - 2 * v[:, None] * sum_first(v[:, None] * block)[None]
+def _apply_reflector(v, beta, block):
+    """``(I - beta v v^T) block`` for reflectors v (m, ...), beta (...) and blocks (m, c, ...)."""
+    return block - v[:, None] * (beta * sum_first(v[:, None] * block))[None]
 
 
 def _null_space_3x5(columns: np.ndarray) -> np.ndarray:
@@ -76,16 +76,16 @@ def _null_space_3x5(columns: np.ndarray) -> np.ndarray:
         x = a[k:, k]
         norm = norm_first(x)
         v = x.copy()
-        v[0] += np.where(x[0] >= 0, 1.0, -1.0) * norm           # x - alpha e1
-        length = norm_first(v)
-        v = np.divide(v, length, out=np.zeros_like(v), where=length > 0)
+        v[0] += np.where(x[0] >= 0, norm, -norm)                 # x - alpha e1
+        with np.errstate(divide="ignore"):                      # 2 / |v|^2, 0 for x = 0
+            beta = np.where(norm > 0, 1 / (norm * (norm + np.abs(x[0]))), 0.0)
         if k < 2:
-            a[k:, k + 1:] = _apply_reflector(v, a[k:, k + 1:])
-        reflectors.append(v)
+            a[k:, k + 1:] = _apply_reflector(v, beta, a[k:, k + 1:])
+        reflectors.append((v, beta))
     basis = np.zeros((5, 2) + columns.shape[2:])
     basis[3, 0] = basis[4, 1] = 1.0
     for k in (2, 1, 0):
-        basis[k:] = _apply_reflector(reflectors[k], basis[k:])
+        basis[k:] = _apply_reflector(*reflectors[k], basis[k:])
     return basis
 
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._small import sum_first
 from .cubic_coefficients import cubic_coefficients
 
 __all__ = ["resultant_coefficients", "h_coefficients", "parasite_coefficients", "route"]
@@ -92,8 +93,8 @@ def parasite_coefficients(i) -> np.ndarray:
 
 def _homogeneous(coefficients, x, t):
     degree = coefficients.shape[0] - 1
-    return sum(coefficients[k] * x ** (degree - k) * t ** k
-               for k in range(degree + 1))
+    return sum_first([coefficients[k] * x ** (degree - k) * t ** k
+                      for k in range(degree + 1)])
 
 
 def route(invariants: np.ndarray):
@@ -133,6 +134,6 @@ def route(invariants: np.ndarray):
             z = -(np.take_along_axis(numerators, best, 0)
                   / np.take_along_axis(denominators, best, 0))[0]
         point = np.stack([x, y, z, t])
-        return point / np.sqrt(sum(np.abs(c) ** 2 for c in point))
+        return point / np.sqrt(sum_first([np.abs(c) ** 2 for c in point]))
 
     return a, points
