@@ -47,3 +47,11 @@ def norm_first(a):
     """Euclidean norms over the leading axis (real or complex)."""
     squares = a.real ** 2 + a.imag ** 2 if np.iscomplexobj(a) else a * a
     return np.sqrt(sum_first(squares))
+
+
+def largest_entry(a):
+    """The entry of largest modulus along the leading axis (the first of equals), (...)."""
+    largest = a[0]
+    for item in a[1:]:
+        largest = np.where(np.abs(item) > np.abs(largest), item, largest)
+    return largest

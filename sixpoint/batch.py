@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, _as_real_array
-from ._small import norm_first, sum_first
+from ._small import largest_entry, sum_first
 from .cameras import camera_scale, canonical_camera, pixel_camera
 from .invariants import invariants_from_coordinates, normalize_relative_invariants
 from .polish import polish_points
@@ -250,10 +250,7 @@ def _collect(result, usable, return_cameras):
     real = result["is_real"] & usable                                    # (3, n)
     point = result["points"].real                                        # (4, 3, n)
     if return_cameras:                                 # the sign of the point fixes the cameras'
-        largest = point[0]
-        for component in point[1:]:
-            largest = np.where(np.abs(component) > np.abs(largest), component, largest)
-        point = point * np.where(largest < 0, -1.0, 1.0)
+        point = point * np.where(largest_entry(point) < 0, -1.0, 1.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         invariants = np.where(real, point[:3] / point[3], np.nan)        # (3, 3, n)
     key = np.where(real, invariants[0], np.inf)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._small import largest_entry
 from ._validation import as_point_stack
 from .invariants import point_from_relative_invariants
 from .batch import cameras_from_points, canonical_views, kernel_layout
@@ -90,7 +91,7 @@ def solve_five_views(views) -> Solution:
     _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
     point = point_from_relative_invariants(linear_relative_invariants(invariants)).real
     point = polish_points(point[:, None], invariants.T)[:, 0]
-    point = point * np.sign(point[np.argmax(np.abs(point))])
+    point = point * np.sign(largest_entry(point))
     p5, p6, inverse, _ = canonical_views(kernel_layout(stack[None])[..., 0])
     cameras = np.transpose(cameras_from_points(point[:, None], p5, p6, inverse)[:, :, 0],
                            (2, 0, 1))                                       # (V, 3, 4)

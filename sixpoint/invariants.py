@@ -23,7 +23,7 @@ from ._validation import (
     check_distinct,
     check_finite_points,
 )
-from ._small import sum_first
+from ._small import largest_entry, sum_first
 from .collineations import plane_collineation_checked, space_collineation_checked
 
 __all__ = [
@@ -211,10 +211,7 @@ def normalize_relative_invariants(invariants, signed: bool = True):
     invariants = np.asarray(invariants, dtype=float)
     norm = np.sqrt(sum_first([component * component for component in invariants]))
     if signed:
-        largest = invariants[0]
-        for component in invariants[1:]:
-            largest = np.where(np.abs(component) > np.abs(largest), component, largest)
-        norm = np.where(largest < 0, -norm, norm)
+        norm = np.where(largest_entry(invariants) < 0, -norm, norm)
     with np.errstate(divide="ignore", invalid="ignore"):
         unit = invariants / norm
     return unit, norm == 0

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._small import largest_entry
 from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
 from .batch import (DEFAULT_METHOD, REAL_TOLERANCE, ROUTES, cameras_from_points,
                     kernel_layout, solve_kernel)
@@ -168,7 +169,7 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
         point = chosen[n]
         camera = cameras[n]
         if is_real:
-            sign = np.sign(point[np.argmax(np.abs(point))])
+            sign = np.sign(largest_entry(point))
             point, camera = point * sign, camera * sign
         with np.errstate(divide="ignore", invalid="ignore"):
             invariants_of_root = point[:3] / point[3]
