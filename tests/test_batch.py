@@ -34,6 +34,24 @@ class TestSolveThreeViewsBatch:
                 assert min(np.abs(c - d).max(), np.abs(c + d).max()) < 1e-9
             assert np.all(np.isnan(result.invariants[n, len(scalar):]))
 
+    def test_sorted_by_alpha_then_padding(self, method):
+        result = solve_three_views_batch(batch_of(range(200), 1.0), method=method)
+        for row, count in zip(result.invariants, result.counts):
+            assert np.all(np.diff(row[:count, 0]) >= 0)
+            assert np.all(np.isfinite(row[:count])) and np.all(np.isnan(row[count:]))
+
+    def test_homogeneous_input_like_pixels(self, method):
+        """Scaled homogeneous points take the kernel's general path (w != 1): same results."""
+        views = batch_of(range(30), 0.5)
+        weights = np.random.default_rng(1).uniform(0.2, 5.0, views.shape[:-1] + (1,))
+        homogeneous = np.concatenate([views, np.ones(weights.shape)], axis=-1) * weights
+        pixels = solve_three_views_batch(views, method=method, return_cameras=True)
+        scaled = solve_three_views_batch(homogeneous, method=method, return_cameras=True)
+        np.testing.assert_array_equal(pixels.counts, scaled.counts)
+        np.testing.assert_allclose(scaled.invariants, pixels.invariants, rtol=1e-9, atol=1e-12,
+                                   equal_nan=True)
+        np.testing.assert_allclose(scaled.cameras, pixels.cameras, atol=1e-9, equal_nan=True)
+
     def test_degenerate_flagged_not_raised(self, method):
         views = batch_of(range(6))
         views[1, 0, 1] = views[1, 0, 0]                       # coincident points
