@@ -50,6 +50,7 @@ test: $(STAMP)
 benchmark: $(STAMP)
 	$(PY) benchmarks/accuracy.py
 	$(PY) benchmarks/speed.py
+	$(PY) benchmarks/profile_kernel.py
 
 clean:
 	rm -rf $(VENV)

@@ -1,0 +1,77 @@
+"""Where the batch solver's time goes (issue: speed): the marginal cost of each kernel stage.
+
+Each stage in turn is replaced by a stand-in that returns its result for the chunk without
+computing it (the first call's result, cached by input shape), and the drop in time per solve is
+its cost.  The stages overlap in their use of the cache, so the costs add up to somewhat more
+than the total.  One core, N = 10^5 generic problems; the line-level view came from
+line_profiler, which is not a dependency of the project.
+
+    python benchmarks/profile_kernel.py [--problems 100000]
+"""
+
+import os
+
+for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_name] = "1"
+
+import argparse  # noqa: E402
+import time  # noqa: E402
+
+import sixpoint.batch as batch  # noqa: E402
+from sixpoint.routes import p5_pencil  # noqa: E402
+from speed import generic_views  # noqa: E402
+
+STAGES = [  # (name, module, attribute)
+    ("kernel_layout", batch, "kernel_layout"),
+    ("canonical_views (Appendix)", batch, "canonical_views"),
+    ("invariants_from_coordinates", batch, "invariants_from_coordinates"),
+    ("normalize_relative_invariants", batch, "normalize_relative_invariants"),
+    ("pencil_cubic (route p5)", p5_pencil, "pencil_cubic"),
+    ("homogeneous_cubic_roots", batch, "homogeneous_cubic_roots"),
+    ("pencil_points (route p5)", p5_pencil, "pencil_points"),
+    ("_collect (sort, outputs)", batch, "_collect"),
+]
+
+
+def per_solve(views, repeat):
+    batch.solve_three_views_batch(views[:1000])
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        batch.solve_three_views_batch(views)
+        times.append(time.perf_counter() - start)
+    return min(times) / len(views) * 1e6
+
+
+def stand_in(function):
+    cache = {}
+
+    def cached(*args, **kwargs):
+        key = tuple(getattr(a, "shape", None) for a in args)
+        if key not in cache:
+            cache[key] = function(*args, **kwargs)
+        return cache[key]
+    return cached
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--problems", type=int, default=100_000)
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args(argv)
+    views = generic_views(args.problems)
+    total = per_solve(views, args.repeat)
+    print(f"{args.problems} problems, default route: {total:.3f} us per solve")
+    print("| stage | us per solve | share |\n|---|---|---|")
+    for name, module, attribute in STAGES:
+        original = getattr(module, attribute)
+        setattr(module, attribute, stand_in(original))
+        try:
+            cost = total - per_solve(views, args.repeat)
+        finally:
+            setattr(module, attribute, original)
+        print(f"| {name} | {cost:.3f} | {cost / total:.0%} |")
+
+
+if __name__ == "__main__":
+    main()
