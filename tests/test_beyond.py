@@ -58,6 +58,13 @@ class TestBundleAdjust:
         assert result.rms_after < result.rms_before
         assert result.rms_after < 0.5 * np.sqrt(2 / 3)  # the noise's own 2-D RMS (uniform +-0.5)
 
+    def test_reports_its_evaluations(self):
+        _, tracks = noisy_problem(5, n_points=60, noise=0.5)
+        found = ransac_three_views(tracks, threshold=3.0, rng=0)
+        capped = bundle_adjust(found.cameras, found.points, tracks, max_nfev=3)
+        assert 0 < capped.evaluations <= 4 and "maximum number" in capped.message
+        assert bundle_adjust(found.cameras, found.points, tracks, max_nfev=10).evaluations > 4
+
     def test_robust_loss(self):
         _, tracks = noisy_problem(6, outliers=3)
         found = ransac_three_views(tracks, threshold=2.0, rng=0)

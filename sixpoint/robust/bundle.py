@@ -27,13 +27,15 @@ __all__ = ["BundleResult", "bundle_adjust"]
 @dataclass(frozen=True)
 class BundleResult:
     """Refined ``cameras`` (V, 3, 4) and ``points`` (n, 4) (in the gauge frame), the RMS
-    reprojection error before and after (px), and the optimiser's status message."""
+    reprojection error before and after (px), the optimiser's status message and its number of
+    residual evaluations."""
 
     cameras: np.ndarray
     points: np.ndarray
     rms_before: float
     rms_after: float
     message: str
+    evaluations: int = 0
 
 
 def _gauge_frame(cameras):
@@ -135,4 +137,5 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
     refined_cams /= np.linalg.norm(refined_cams, axis=(1, 2), keepdims=True)
     refined_pts /= np.linalg.norm(refined_pts, axis=1, keepdims=True)
     return BundleResult(refined_cams, refined_pts, rms_before,
-                        _rms(refined_cams, refined_pts, tracks), solution.message)
+                        _rms(refined_cams, refined_pts, tracks), solution.message,
+                        int(solution.nfev))
