@@ -5,6 +5,7 @@ import pytest
 
 from sixpoint import DegenerateConfigurationError, solve_three_views, space_invariants
 from sixpoint.basis_order import best_basis_order, candidate_orders
+from sixpoint.reconstruction import reprojection_errors
 from sixpoint.robust import bundle_adjust, ransac_three_views
 from sixpoint.robust.ransac import required_iterations
 from sixpoint.robust.studies import choose_by_fourth_view, choose_by_seventh_point
@@ -64,6 +65,22 @@ class TestBundleAdjust:
         capped = bundle_adjust(found.cameras, found.points, tracks, max_nfev=3)
         assert 0 < capped.evaluations <= 4 and "maximum number" in capped.message
         assert bundle_adjust(found.cameras, found.points, tracks, max_nfev=10).evaluations > 4
+
+    def test_converges_and_robust_losses_beat_outliers(self):
+        problem, tracks = noisy_problem(6, n_points=40, noise=0.5, outliers=3)
+        found = ransac_three_views(tracks, threshold=2.0, rng=0)
+        plain = bundle_adjust(found.cameras, found.points, tracks)
+        assert plain.message.startswith("converged") and plain.evaluations < 100
+        cauchy = bundle_adjust(found.cameras, found.points, tracks, loss="cauchy", f_scale=1.0)
+        errors = [np.median(reprojection_errors(r.cameras, r.points, tracks))
+                  for r in (plain, cauchy)]
+        assert errors[1] < errors[0]                  # the outliers pull the plain fit away
+
+    def test_unknown_loss(self):
+        _, tracks = noisy_problem(6)
+        found = ransac_three_views(tracks, threshold=2.0, rng=0)
+        with pytest.raises(ValueError, match="`loss`"):
+            bundle_adjust(found.cameras, found.points, tracks, loss="l7")
 
     def test_robust_loss(self):
         _, tracks = noisy_problem(6, outliers=3)

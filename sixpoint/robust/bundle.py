@@ -1,7 +1,11 @@
 """Projective bundle adjustment of three (or more) cameras and n points.
 
-Minimises the reprojection error (px) over all cameras and points with
-:func:`scipy.optimize.least_squares` (``trf``, sparse Jacobian pattern, robust loss available).
+Minimises the reprojection error (px) over all cameras and points by Levenberg-Marquardt with the
+analytic Jacobian, the points eliminated from the normal equations one by one (the Schur
+complement, as in Triggs et al., *Bundle adjustment -- a modern synthesis*, 2000), so that a step
+costs O(n); the robust losses of :func:`scipy.optimize.least_squares` by reweighting.  (SciPy's
+own sparse ``trf`` solver was tried first: on the real sequences it stopped at 500 evaluations,
+short of the minimum this finds.)
 
 The projective gauge (15 degrees of freedom) is fixed explicitly: the frame is changed so that
 camera 1 is ``[I | 0]`` and held; camera 2 has five entries held (the row of its largest
@@ -15,8 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
-from scipy.sparse import lil_matrix
 
 from ..epipolar import camera_centre
 from ..reconstruction import reprojection_errors
@@ -49,6 +51,77 @@ def _rms(cameras, points, tracks):
     return float(np.sqrt(np.mean(reprojection_errors(cameras, points, tracks) ** 2)))
 
 
+_LOSSES = {  # rho(z) and rho'(z) of scipy.optimize.least_squares' losses, z = (r / f_scale)^2
+    "linear": (lambda z: z, lambda z: np.ones_like(z)),
+    "huber": (lambda z: np.where(z <= 1, z, 2 * np.sqrt(z) - 1),
+              lambda z: np.where(z <= 1, 1.0, 1 / np.sqrt(np.maximum(z, 1)))),
+    "soft_l1": (lambda z: 2 * (np.sqrt(1 + z) - 1), lambda z: 1 / np.sqrt(1 + z)),
+    "cauchy": (np.log1p, lambda z: 1 / (1 + z)),
+    "arctan": (np.arctan, lambda z: 1 / (1 + z * z)),
+}
+_FTOL = 1e-10
+
+
+def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
+    """Minimise ``sum rho(r^2)`` by Levenberg-Marquardt on the normal equations, the points
+    eliminated point by point (Schur complement), so each step costs O(n); robust losses by
+    reweighting with ``sqrt(rho')``.  Returns ``(x, message, evaluations)``."""
+    if loss not in _LOSSES:
+        raise ValueError(f"`loss` must be one of {sorted(_LOSSES)}, got {loss!r}")
+    rho, weight = _LOSSES[loss]
+
+    def cost(r):
+        return 0.5 * f_scale ** 2 * float(np.sum(rho((r / f_scale) ** 2)))
+
+    r, jc, jp = linearise(x)
+    current, evaluations, damping, growth = cost(r), 1, 1e-3, 2.0
+    message = "the maximum number of evaluations is exceeded"
+    while evaluations < max_nfev:
+        w = np.sqrt(weight((r / f_scale) ** 2))                             # (V, n, 2)
+        r_w, jc_w, jp_w = r * w, jc * w[..., None], jp * w[..., None]
+        U = np.einsum("vnri,vnrk->ik", jc_w, jc_w)                          # cameras
+        W = np.einsum("vnri,vnrk->nik", jc_w, jp_w)                         # (n, n_cam, 3)
+        Vp = np.einsum("vnri,vnrk->nik", jp_w, jp_w)                        # (n, 3, 3)
+        g_c = np.einsum("vnri,vnr->i", jc_w, r_w)
+        g_p = np.einsum("vnri,vnr->ni", jp_w, r_w)
+        d_c, d_p = np.diag(U) + 1e-12, np.einsum("nii->ni", Vp) + 1e-12    # Marquardt's scaling
+        while evaluations < max_nfev:
+            # (J^T J + damping D) step = -J^T r, the points eliminated (Schur complement)
+            try:
+                V_inv = np.linalg.inv(Vp + damping * d_p[..., None] * np.eye(3))
+                WV = np.einsum("nik,nkl->nil", W, V_inv)
+                S = U + damping * np.diag(d_c) - np.einsum("nil,njl->ij", WV, W)
+                step_c = np.linalg.solve(S, -(g_c - np.einsum("nil,nl->i", WV, g_p)))
+            except np.linalg.LinAlgError:                                   # too little damping
+                damping, growth = damping * growth, growth * 2
+                if damping > 1e16:
+                    return x, "the damped normal equations stay singular", evaluations
+                continue
+            step_p = -np.einsum("nkl,nl->nk", V_inv, g_p + np.einsum("nik,i->nk", W, step_c))
+            predicted = 0.5 * (damping * (d_c @ step_c ** 2 + np.sum(d_p * step_p ** 2))
+                               - g_c @ step_c - np.sum(g_p * step_p))
+            candidate = x + np.concatenate([step_c, step_p.ravel()])
+            r_new, jc_new, jp_new = linearise(candidate)
+            evaluations += 1
+            new = cost(r_new) if np.all(np.isfinite(r_new)) else np.inf
+            gain = (current - new) / predicted if predicted > 0 else -1.0
+            if gain > 0:              # Nielsen's update of the damping (Madsen et al. 2004)
+                damping = max(damping * max(1 / 3, 1 - (2 * gain - 1) ** 3), 1e-12)
+                growth = 2.0
+                break
+            damping, growth = damping * growth, growth * 2
+            if damping > 1e16:
+                return x, "no step lowers the cost", evaluations
+        else:
+            break
+        converged = current - new <= _FTOL * current
+        x, r, jc, jp, current = candidate, r_new, jc_new, jp_new, new
+        if converged:
+            message = f"converged: the cost changes by less than {_FTOL:g} of itself"
+            break
+    return x, message, evaluations
+
+
 def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=500) -> BundleResult:
     """Refine cameras and points on the reprojection error.
 
@@ -59,14 +132,21 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
         Homogeneous points, e.g. from :func:`sixpoint.reconstruct`.
     tracks : array_like, shape (V, n, 2)
         Their pixels.
-    loss : str
-        ``scipy.optimize.least_squares`` loss ("linear", "huber", "soft_l1", "cauchy", ...).
+    loss : {"linear", "huber", "soft_l1", "cauchy", "arctan"}
+        The loss of each residual, as in :func:`scipy.optimize.least_squares`.
     f_scale : float
         Inlier scale of the robust loss (px).
+    max_nfev : int
+        At most this many residual evaluations.
 
     Returns
     -------
     BundleResult
+
+    Raises
+    ------
+    ValueError
+        An unknown ``loss``.
 
     Examples
     --------
@@ -112,30 +192,34 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
         p[free_pt] = x[n_cam:]
         return c, p
 
-    def residuals(x):
-        c, p = unpack(x)
-        projected = np.einsum("vij,nj->vni", c, p)
-        return (projected[..., :2] / projected[..., 2:] - tracks).ravel()
+    cam_columns = np.full((V, 3, 4), -1)
+    cam_columns[free_cam] = np.arange(n_cam)
 
-    sparsity = lil_matrix((V * n * 2, n_cam + 3 * n), dtype=int)
-    offsets = np.concatenate([[0], np.cumsum(free_cam.reshape(V, -1).sum(axis=1))])
-    for v in range(V):
-        columns = np.arange(offsets[v], offsets[v + 1])
-        rows = (v * n + np.arange(n)) * 2
-        for r in (0, 1):
-            for col in columns:
-                sparsity[rows + r, col] = 1
-        for k in range(3):
-            sparsity[rows, n_cam + 3 * np.arange(n) + k] = 1
-            sparsity[rows + 1, n_cam + 3 * np.arange(n) + k] = 1
-    x0 = np.concatenate([cams[free_cam], pts[free_pt]])
-    solution = least_squares(residuals, x0, jac_sparsity=sparsity, method="trf", loss=loss,
-                             f_scale=f_scale, x_scale="jac", max_nfev=max_nfev)
-    c, p = unpack(solution.x)
+    def linearise(x):
+        """Residuals (V, n, 2) and their Jacobian: camera part (V, n, 2, n_cam), point part
+        (V, n, 2, 3) for each point's three free coordinates."""
+        c, p = unpack(x)
+        y = np.einsum("vij,nj->vni", c, p)                                  # (V, n, 3)
+        image = y[..., :2] / y[..., 2:]
+        scaled = p[None] / y[..., 2:]                                       # X / y3
+        by_camera = np.zeros((V, n, 2, 3, 4))                              # d(u, w) / d P_v
+        for r in range(2):
+            by_camera[:, :, r, r] = scaled
+            by_camera[:, :, r, 2] = -image[..., r, None] * scaled
+        camera_part = np.zeros((V, n, 2, n_cam))
+        for v in range(V):
+            camera_part[v][..., cam_columns[v][free_cam[v]]] = by_camera[v][..., free_cam[v]]
+        by_point = (c[:, None, :2] - image[..., None] * c[:, None, 2:3]) / y[..., 2:, None]
+        point_part = np.take_along_axis(by_point, free_index[None, :, None, :], axis=-1)
+        return image - tracks, camera_part, point_part
+
+    free_index = np.array([np.flatnonzero(row) for row in free_pt])       # (n, 3)
+    x = np.concatenate([cams[free_cam], pts[free_pt]])
+    x, message, evaluations = _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev)
+    c, p = unpack(x)
     refined_cams = c @ np.linalg.inv(H)
     refined_pts = p @ H.T
     refined_cams /= np.linalg.norm(refined_cams, axis=(1, 2), keepdims=True)
     refined_pts /= np.linalg.norm(refined_pts, axis=1, keepdims=True)
     return BundleResult(refined_cams, refined_pts, rms_before,
-                        _rms(refined_cams, refined_pts, tracks), solution.message,
-                        int(solution.nfev))
+                        _rms(refined_cams, refined_pts, tracks), message, evaluations)
