@@ -23,7 +23,7 @@ from ._validation import (
     check_distinct,
     check_finite_points,
 )
-from ._small import largest_entry, sum_first
+from ._small import largest_entry, norm_first, sum_first
 from .collineations import plane_collineation_checked, space_collineation_checked
 
 __all__ = [
@@ -209,7 +209,7 @@ def normalize_relative_invariants(invariants, signed: bool = True):
     ([0.0, -0.6, 0.0, 0.0, 0.0, 0.8], [False, True])
     """
     invariants = np.asarray(invariants, dtype=float)
-    norm = np.sqrt(sum_first([component * component for component in invariants]))
+    norm = norm_first(invariants)
     if signed:
         norm = np.where(largest_entry(invariants) < 0, -norm, norm)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -385,4 +385,4 @@ def point_from_relative_invariants(relative) -> np.ndarray:
             (m2 > top01) & (m2 >= m3), m3 > np.maximum(top01, m2)]          # the largest P_k^2
     point = np.stack([sum_first([pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
                                  for k in range(4)]) for m in range(4)])            # its column
-    return point / np.sqrt(sum_first([(c * conj(c)).real for c in point]))
+    return point / norm_first(point)

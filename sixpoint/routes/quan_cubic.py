@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._small import sum_first
+from .._small import norm_first, sum_first
 from .cubic_coefficients import cubic_coefficients
 
 __all__ = ["resultant_coefficients", "h_coefficients", "parasite_coefficients", "route"]
@@ -134,6 +134,6 @@ def route(invariants: np.ndarray):
             z = -(np.take_along_axis(numerators, best, 0)
                   / np.take_along_axis(denominators, best, 0))[0]
         point = np.stack([x, y, z, t])
-        return point / np.sqrt(sum_first([np.abs(c) ** 2 for c in point]))
+        return point / norm_first(point)
 
     return a, points
