@@ -32,7 +32,9 @@ class DegenerateConfigurationError(ValueError):
     """
 
 
-def _as_real_array(value, name: str, allow_nonfinite: bool = False) -> np.ndarray:
+def _as_real_array(value, name: str, allow_nonfinite: bool = False,
+                   copy: bool = True) -> np.ndarray:
+    """``value`` as a float array (a new one unless ``copy=False`` and it is float already)."""
     try:
         array = np.asarray(value)
     except Exception as exc:  # ragged lists and the like
@@ -43,7 +45,7 @@ def _as_real_array(value, name: str, allow_nonfinite: bool = False) -> np.ndarra
         raise TypeError(
             f"`{name}` must hold real numbers, got dtype {array.dtype}"
         )
-    array = array.astype(float)
+    array = array.astype(float, copy=copy)
     if not allow_nonfinite and not np.all(np.isfinite(array)):
         raise ValueError(f"`{name}` contains NaN or infinity")
     return array

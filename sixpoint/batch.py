@@ -167,14 +167,16 @@ def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
     ((4, 3, 1), [[True, True, True]], [False])
     """
     with np.errstate(all="ignore"):  # degenerate problems are flagged, not warned about
-        return _kernel(points, method, complex_roots, with_inverse)
+        p5, p6, inverse, bad = canonical_views(points, with_inverse)  # (3, V, N), (V, N)
+    del points                         # freed here when the caller passed a temporary
+    return _kernel(p5, p6, inverse, bad, method, complex_roots)
 
 
 _PLACEHOLDER = (np.eye(3, 6) + 0.1).T[..., None]   # invariants that keep degenerate rows finite
 
 
-def _kernel(points, method, complex_roots, with_inverse):
-    p5, p6, inverse, bad = canonical_views(points, with_inverse)      # (3, V, N), (V, N)
+@np.errstate(all="ignore")
+def _kernel(p5, p6, inverse, bad, method, complex_roots):
     invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6),
                                                      signed=False)
     gram = sum_first(invariants[:, :, None] * invariants[:, None, :])  # (V, V, N)
@@ -225,11 +227,14 @@ class BatchSolutions:
 
 
 def _solve_chunk(views: np.ndarray, method: str, return_cameras: bool):
-    points = kernel_layout(views)                                        # (6, 3, 3, n)
-    usable = np.all(np.isfinite(points), axis=(0, 1, 2))
-    usable &= ~np.any(np.all(points == 0, axis=1), axis=(0, 1))          # no (0, 0, 0) point
-    points[..., ~usable] = 1.0
-    result = solve_kernel(points, method, complex_roots=False, with_inverse=return_cameras)
+    usable = np.all(np.isfinite(views), axis=(1, 2, 3))                  # (n,)
+    if views.shape[-1] == 3:
+        usable &= ~np.any(np.all(views == 0, axis=3), axis=(1, 2))       # no (0, 0, 0) point
+    if not np.all(usable):
+        views = np.where(usable[:, None, None, None], views, 1.0)
+    # the layout is passed on, not kept here: the kernel frees it once it has the canonical views
+    result = solve_kernel(kernel_layout(views), method, complex_roots=False,
+                          with_inverse=return_cameras)
     with np.errstate(all="ignore"):
         return _collect(result, usable, return_cameras)
 
@@ -312,7 +317,7 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
     """
     if method not in ROUTES:
         raise ValueError(f"`method` must be one of {sorted(ROUTES)}, got {method!r}")
-    array = _as_real_array(views, "views", allow_nonfinite=True)
+    array = _as_real_array(views, "views", allow_nonfinite=True, copy=False)
     if array.ndim != 4 or array.shape[1:3] != (3, 6) or array.shape[3] not in (2, 3):
         raise ValueError(f"`views` must have shape (N, 3, 6, 2) or (N, 3, 6, 3), got {array.shape}")
     bounds = np.linspace(0, len(array), -(-len(array) // _CHUNK) + 1).round().astype(int)

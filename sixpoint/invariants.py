@@ -379,10 +379,15 @@ def point_from_relative_invariants(relative) -> np.ndarray:
             finite = np.isfinite(square)
             squares.append(np.where(finite, square, 0))
             magnitude.append(np.where(finite, np.abs(square), -1.0))
+    del weights
     m0, m1, m2, m3 = magnitude
     top01, top23 = np.maximum(m0, m1), np.maximum(m2, m3)
     pick = [m0 >= np.maximum(m1, top23), (m1 > m0) & (m1 >= top23),        # the first k with
             (m2 > top01) & (m2 >= m3), m3 > np.maximum(top01, m2)]          # the largest P_k^2
-    point = np.stack([sum_first([pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
-                                 for k in range(4)]) for m in range(4)])            # its column
-    return point / norm_first(point)
+    del magnitude, m0, m1, m2, m3, top01, top23
+    point = np.empty((4,) + relative.shape[1:], dtype=np.result_type(relative, 1.0))
+    for m in range(4):                                                       # its column
+        point[m] = sum_first([pick[k] * (squares[k] if m == k else relative[_INDEX[m, k]])
+                              for k in range(4)])
+    point /= norm_first(point)
+    return point

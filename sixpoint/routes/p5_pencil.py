@@ -142,7 +142,10 @@ def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
     first = np.abs(polar[0]) >= np.abs(polar[1])
     with np.errstate(divide="ignore", invalid="ignore"):
         a = -np.where(first, quadric[0], quadric[1]) / (2 * np.where(first, polar[0], polar[1]))
-    return point_from_relative_invariants(a + q)
+    del quadric, polar, first                                             # bound the memory
+    q += a                                  # the relative invariants a (1, ..., 1) + q
+    del a
+    return point_from_relative_invariants(q)
 
 
 def route(invariants: np.ndarray):
