@@ -40,7 +40,7 @@ REAL_TOLERANCE = 1e-8
 #: missing solution), so it is not polished; the paper's route needs 3 (with 2 steps its
 #: 99.9th percentile worst reprojection rises from 7e-9 to 1e-8 px, with 1 to 1e-6 px).
 POLISH_STEPS = {"cubic": 3, "p5": 0}
-_CHUNK = 1 << 12
+_CHUNK = 1 << 13
 
 
 def _det2(x, y, a, b, c):

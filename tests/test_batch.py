@@ -58,11 +58,23 @@ class TestSolveThreeViewsBatch:
         views[2, 1, 2] = 0.5 * (views[2, 1, 0] + views[2, 1, 1])   # collinear basis
         views[3, 2, 4] = np.nan                               # NaN
         views[4, 1] = views[4, 0]                             # two identical views
+        before = views.copy()
         result = solve_three_views_batch(views, method=method)
+        np.testing.assert_array_equal(views, before)          # the input is not modified
         assert result.degenerate.tolist() == [False, True, True, True, True, False]
         assert result.counts[[1, 2, 3, 4]].tolist() == [0, 0, 0, 0]
         assert np.all(np.isnan(result.invariants[[1, 2, 3, 4]]))
         assert result.counts[0] >= 1 and result.counts[5] >= 1
+
+
+def test_zero_homogeneous_point_flagged_and_input_kept():
+    views = batch_of(range(3))
+    views = np.concatenate([views, np.ones(views.shape[:-1] + (1,))], axis=-1)
+    views[1, 2, 5] = 0.0                                      # (0, 0, 0): no point at all
+    before = views.copy()
+    result = solve_three_views_batch(views)
+    assert result.degenerate.tolist() == [False, True, False]
+    np.testing.assert_array_equal(views, before)
 
 
 def test_empty_batch():
