@@ -81,12 +81,63 @@ class TestBundleAdjust:
         found = ransac_three_views(tracks, threshold=2.0, rng=0)
         with pytest.raises(ValueError, match="`loss`"):
             bundle_adjust(found.cameras, found.points, tracks, loss="l7")
+        with pytest.raises(ValueError, match="`max_nfev`"):
+            bundle_adjust(found.cameras, found.points, tracks, max_nfev=0)
 
-    def test_robust_loss(self):
-        _, tracks = noisy_problem(6, outliers=3)
+    @staticmethod
+    def robust_cost(cameras, points, tracks, loss):
+        from sixpoint.robust.bundle import _LOSSES
+        y = np.einsum("vij,nj->vni", cameras, points)
+        return 0.5 * float(np.sum(_LOSSES[loss][0]((y[..., :2] / y[..., 2:] - tracks) ** 2)))
+
+    @pytest.mark.parametrize("loss", ["linear", "huber", "soft_l1"])
+    def test_reaches_scipy_minimum(self, loss):
+        """The reference: SciPy's least_squares (trf, dense) on all camera and point entries,
+        from the same start; holding a fixed gauge alone stopped short of it (2908.14 against
+        2901.10 for the linear loss), re-choosing the gauge after convergence does not."""
+        from scipy.optimize import least_squares
+        _, tracks = noisy_problem(6, outliers=3, noise=0.5)
         found = ransac_three_views(tracks, threshold=2.0, rng=0)
-        result = bundle_adjust(found.cameras, found.points, tracks, loss="huber", f_scale=1.0)
-        assert np.isfinite(result.rms_after)
+        V, n = tracks.shape[:2]
+
+        def residuals(x):
+            y = np.einsum("vij,nj->vni", x[:12 * V].reshape(V, 3, 4), x[12 * V:].reshape(n, 4))
+            return (y[..., :2] / y[..., 2:] - tracks).ravel()
+        start = np.concatenate([found.cameras.ravel(), found.points.ravel()])
+        reference = least_squares(residuals, start, loss=loss, ftol=1e-15, xtol=1e-15,
+                                  gtol=1e-15, max_nfev=2000)
+        result = bundle_adjust(found.cameras, found.points, tracks, loss=loss)
+        assert result.message.startswith("converged")
+        assert self.robust_cost(result.cameras, result.points, tracks, loss) <= \
+            reference.cost * (1 + 1e-9)
+
+    def test_jacobian_against_central_differences(self, monkeypatch):
+        import sixpoint.robust.bundle as bundle
+        captured = {}
+
+        def capture(linearise, x, loss, f_scale, max_nfev):
+            captured.update(linearise=linearise, x=x)
+            return x, "captured", 0, 0.0
+        monkeypatch.setattr(bundle, "_levenberg_marquardt", capture)
+        _, tracks = noisy_problem(1, n_points=12)
+        found = ransac_three_views(tracks, threshold=3.0, rng=0)
+        bundle_adjust(found.cameras, found.points, tracks)
+        linearise, x = captured["linearise"], captured["x"]
+        _, camera_part, point_part = linearise(x)
+        # the residuals are strongly curved in the gauge frame (the differences' error falls
+        # as h^2: 1.8, 0.1, 1e-3, 1e-5 of the largest entry for h = 1e-6 .. 1e-9)
+        n_cam, h = camera_part.shape[-1], 1e-9
+        for k in range(len(x)):
+            step = np.zeros_like(x)
+            step[k] = h
+            numeric = (linearise(x + step)[0] - linearise(x - step)[0]) / (2 * h)
+            if k < n_cam:
+                analytic = camera_part[..., k]
+            else:
+                point, coordinate = divmod(k - n_cam, 3)
+                analytic = np.zeros_like(numeric)
+                analytic[:, point] = point_part[:, point, :, coordinate]
+            assert np.abs(numeric - analytic).max() <= 1e-4 * np.abs(numeric).max(), k
 
 
 class TestDisambiguation:

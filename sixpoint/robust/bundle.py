@@ -11,7 +11,13 @@ The projective gauge (15 degrees of freedom) is fixed explicitly: the frame is c
 camera 1 is ``[I | 0]`` and held; camera 2 has five entries held (the row of its largest
 fourth-column entry and one entry of another row: scale, and the four-parameter family
 ``H = [[I, 0], [v^T, l]]`` that keeps camera 1 at ``[I | 0]``); camera 3 has its largest entry
-held (scale); each point has its largest coordinate held (scale).
+held (scale); each point has its largest coordinate held (scale).  In one fixed gauge the
+adjustment can stop short of the minimum (on a synthetic test with outliers at cost 2908.14, where
+SciPy's ``least_squares`` on all entries reaches 2901.10), so after each convergence the gauge is
+chosen afresh at the current estimate and the adjustment resumed, until a restart no longer lowers
+the cost.  The image coordinates are normalised first (centroid 0 per view,
+one common scale, Hartley's conditioning), which leaves the minima where they are: on Model House
+the adjustment then converges in 925 evaluations, where in pixels it was still moving after 5000.
 """
 
 from __future__ import annotations
@@ -65,9 +71,7 @@ _FTOL = 1e-10
 def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
     """Minimise ``sum rho(r^2)`` by Levenberg-Marquardt on the normal equations, the points
     eliminated point by point (Schur complement), so each step costs O(n); robust losses by
-    reweighting with ``sqrt(rho')``.  Returns ``(x, message, evaluations)``."""
-    if loss not in _LOSSES:
-        raise ValueError(f"`loss` must be one of {sorted(_LOSSES)}, got {loss!r}")
+    reweighting with ``sqrt(rho')``.  Returns ``(x, message, evaluations, cost)``."""
     rho, weight = _LOSSES[loss]
 
     def cost(r):
@@ -95,7 +99,7 @@ def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
             except np.linalg.LinAlgError:                                   # too little damping
                 damping, growth = damping * growth, growth * 2
                 if damping > 1e16:
-                    return x, "the damped normal equations stay singular", evaluations
+                    return x, "the damped normal equations stay singular", evaluations, current
                 continue
             step_p = -np.einsum("nkl,nl->nk", V_inv, g_p + np.einsum("nik,i->nk", W, step_c))
             predicted = 0.5 * (damping * (d_c @ step_c ** 2 + np.sum(d_p * step_p ** 2))
@@ -111,18 +115,20 @@ def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
                 break
             damping, growth = damping * growth, growth * 2
             if damping > 1e16:
-                return x, "no step lowers the cost", evaluations
+                return x, "no step lowers the cost", evaluations, current
         else:
             break
-        converged = current - new <= _FTOL * current
+        # as SciPy's ftol: a small change counts only after a step the model predicted well
+        converged = current - new <= _FTOL * current and gain > 0.25
         x, r, jc, jp, current = candidate, r_new, jc_new, jp_new, new
         if converged:
             message = f"converged: the cost changes by less than {_FTOL:g} of itself"
             break
-    return x, message, evaluations
+    return x, message, evaluations, current
 
 
-def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=500) -> BundleResult:
+def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
+                  max_nfev=2000) -> BundleResult:
     """Refine cameras and points on the reprojection error.
 
     Parameters
@@ -146,7 +152,7 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
     Raises
     ------
     ValueError
-        An unknown ``loss``.
+        An unknown ``loss``, or ``max_nfev`` not a positive integer.
 
     Examples
     --------
@@ -163,8 +169,46 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
     cameras = np.asarray(cameras, dtype=float)
     points = np.asarray(points, dtype=float)
     tracks = np.asarray(tracks, dtype=float)[..., :2]
-    V, n = tracks.shape[:2]
+    if loss not in _LOSSES:
+        raise ValueError(f"`loss` must be one of {sorted(_LOSSES)}, got {loss!r}")
+    if not (isinstance(max_nfev, (int, np.integer)) and max_nfev >= 1):
+        raise ValueError(f"`max_nfev` must be a positive integer, got {max_nfev!r}")
     rms_before = _rms(cameras, points, tracks)
+    V = len(tracks)
+    # The gauge holds some entries fixed, which walls off minima where a held entry should
+    # pass through zero; so after each convergence the gauge is chosen afresh and the
+    # adjustment resumed, until a restart no longer lowers the cost.
+    # normalised image coordinates (Hartley): centroid 0 per view, one common scale, so that
+    # the cost is the pixel cost times scale^2 and has the same minima
+    centre = tracks.mean(axis=1)                                            # (V, 2)
+    scale = np.sqrt(2) / np.mean(np.linalg.norm(tracks - centre[:, None], axis=-1))
+    similarity = np.zeros((V, 3, 3))
+    similarity[:, 0, 0] = similarity[:, 1, 1] = scale
+    similarity[:, :2, 2] = -scale * centre
+    similarity[:, 2, 2] = 1.0
+    normalised = scale * (tracks - centre[:, None])
+    cameras = similarity @ cameras
+    evaluations, previous, converged = 0, np.inf, None
+    while evaluations < max_nfev:
+        cameras, points, message, used, cost = _adjust_in_gauge(
+            cameras, points, normalised, loss, f_scale * scale, max_nfev - evaluations)
+        evaluations += used
+        if converged and previous - cost <= _FTOL * cost:   # the restart gained nothing
+            message = converged
+            break
+        if not message.startswith("converged"):
+            break
+        previous, converged = cost, message
+    cameras = np.linalg.solve(similarity, cameras)
+    cameras /= np.linalg.norm(cameras, axis=(1, 2), keepdims=True)
+    return BundleResult(cameras, points, rms_before, _rms(cameras, points, tracks), message,
+                        evaluations)
+
+
+def _adjust_in_gauge(cameras, points, tracks, loss, f_scale, max_nfev):
+    """One Levenberg-Marquardt run in the gauge chosen at (cameras, points); returns the refined
+    cameras and points (unit norm), the message, the evaluations and the final cost."""
+    V, n = tracks.shape[:2]
     H = _gauge_frame(cameras)
     cams = cameras @ H
     cams = cams / np.linalg.norm(cams, axis=(1, 2), keepdims=True)
@@ -215,11 +259,10 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0, max_nfev=
 
     free_index = np.array([np.flatnonzero(row) for row in free_pt])       # (n, 3)
     x = np.concatenate([cams[free_cam], pts[free_pt]])
-    x, message, evaluations = _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev)
+    x, message, evaluations, cost = _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev)
     c, p = unpack(x)
     refined_cams = c @ np.linalg.inv(H)
     refined_pts = p @ H.T
     refined_cams /= np.linalg.norm(refined_cams, axis=(1, 2), keepdims=True)
     refined_pts /= np.linalg.norm(refined_pts, axis=1, keepdims=True)
-    return BundleResult(refined_cams, refined_pts, rms_before,
-                        _rms(refined_cams, refined_pts, tracks), message, evaluations)
+    return refined_cams, refined_pts, message, evaluations, cost
