@@ -81,10 +81,13 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     ny *= scale
     if not with_inverse:
         del x, y                                                           # bound the memory
-    closest = np.full(nx.shape[1:], np.inf)                                # over all pairs
-    for a in range(5):
-        dx, dy = nx[a + 1:] - nx[a], ny[a + 1:] - ny[a]
-        closest = np.minimum(closest, np.min(dx * dx + dy * dy, axis=0))
+    # coincident points: the pairs with point 5 or 6 (two coincident basis points make a zero
+    # basis triangle, flagged below as collinear)
+    dx, dy = nx[:4] - nx[4], ny[:4] - ny[4]
+    closest = np.min(dx * dx + dy * dy, axis=0)
+    dx, dy = nx[:5] - nx[5], ny[:5] - ny[5]
+    closest = np.minimum(closest, np.min(dx * dx + dy * dy, axis=0))
+    del dx, dy
     coincident = closest < 1e-14
     radius *= scale * scale
     radius += 1                                                            # |(nx, ny, 1)|^2

@@ -129,3 +129,17 @@ def test_paper_points_exact():
     truth = space_invariants(PAPER_POINTS)
     solutions = solve_three_views(project(cameras, PAPER_POINTS))
     assert any(np.allclose(s.invariants, truth, rtol=1e-10) for s in solutions)
+
+
+@pytest.mark.parametrize("pair", [(a, b) for a in range(6) for b in range(a + 1, 6)])
+def test_every_coincident_pair_is_degenerate(pair):
+    """Exact coincidences of any two of the six points, in the scalar and the batch solver
+    (the batch kernel finds those of two basis points as a zero basis triangle)."""
+    from sixpoint import solve_three_views_batch
+    a, b = pair
+    views = random_problem(rng=5).views.copy()
+    views[1, b] = views[1, a]
+    with pytest.raises(DegenerateConfigurationError, match=f"points {a + 1} and {b + 1} coincide"):
+        solve_three_views(views)
+    result = solve_three_views_batch(views[None])
+    assert result.degenerate.tolist() == [True] and result.counts.tolist() == [0]
