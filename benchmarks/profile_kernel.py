@@ -2,9 +2,11 @@
 
 Each stage in turn is replaced by a stand-in that returns its result for the chunk without
 computing it (the first call's result, cached by input shape), and the drop in time per solve is
-its cost.  The stages overlap in their use of the cache, so the costs add up to somewhat more
-than the total.  One core, N = 10^5 generic problems; the line-level view came from
-line_profiler, which is not a dependency of the project.
+its cost, measured alternately with the whole solve (best of ``--repeat`` each).  The stages overlap
+in their use of the cache, so the costs need not add up to the total.  One core, N = 10^5 generic
+problems, and glibc told to keep freed memory (:data:`ALLOCATOR`; the script restarts itself with
+it), so that page faults, which a stand-in's cached arrays would change, are left out.  The
+line-level view came from line_profiler, which is not a dependency of the project.
 
     python benchmarks/profile_kernel.py [--problems 100000]
 """
@@ -15,6 +17,7 @@ for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_name] = "1"
 
 import argparse  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 
 import sixpoint.batch as batch  # noqa: E402
@@ -33,14 +36,10 @@ STAGES = [  # (name, module, attribute)
 ]
 
 
-def per_solve(views, repeat):
-    batch.solve_three_views_batch(views[:1000])
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        batch.solve_three_views_batch(views)
-        times.append(time.perf_counter() - start)
-    return min(times) / len(views) * 1e6
+def per_solve(views):
+    start = time.perf_counter()
+    batch.solve_three_views_batch(views)
+    return (time.perf_counter() - start) / len(views) * 1e6
 
 
 def stand_in(function):
@@ -60,18 +59,36 @@ def main(argv=None):
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args(argv)
     views = generic_views(args.problems)
-    total = per_solve(views, args.repeat)
-    print(f"{args.problems} problems, default route: {total:.3f} us per solve")
-    print("| stage | us per solve | share |\n|---|---|---|")
+    batch.solve_three_views_batch(views[:1000])
+    rows, totals = [], []
     for name, module, attribute in STAGES:
-        original = getattr(module, attribute)
-        setattr(module, attribute, stand_in(original))
+        # the stage's cost: the whole solve against the solve with the stage stood in for,
+        # alternated so that the machine's drift falls on both alike; the best of each
+        original, replaced = getattr(module, attribute), stand_in(getattr(module, attribute))
+        whole, without = [], []
         try:
-            cost = total - per_solve(views, args.repeat)
+            for _ in range(args.repeat):
+                whole.append(per_solve(views))
+                setattr(module, attribute, replaced)
+                without.append(per_solve(views))
+                setattr(module, attribute, original)
         finally:
             setattr(module, attribute, original)
+        totals.append(min(whole))
+        rows.append((name, min(whole) - min(without)))
+    total = min(totals)
+    print(f"{args.problems} problems, default route: {total:.3f} us per solve")
+    print("| stage | us per solve | share |\n|---|---|---|")
+    for name, cost in rows:
         print(f"| {name} | {cost:.3f} | {cost / total:.0%} |")
 
+#: glibc keeps freed memory instead of returning it to the system: without it the page faults of
+#: fresh temporaries depend on the order of allocations, which a stand-in changes
+ALLOCATOR = "glibc.malloc.mmap_threshold=100000000:glibc.malloc.trim_threshold=1000000000"
 
 if __name__ == "__main__":
+    if os.environ.get("GLIBC_TUNABLES") != ALLOCATOR:      # read by glibc at start-up only
+        os.environ["GLIBC_TUNABLES"] = ALLOCATOR
+        os.execv(sys.executable, [sys.executable] + sys.argv)
+    print(f"GLIBC_TUNABLES={ALLOCATOR}")
     main()
