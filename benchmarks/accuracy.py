@@ -5,7 +5,8 @@ all returned real roots (px), the same for the true root alone, the median relat
 the true invariants, and the share of problems where the true solution is missing (relative
 error above 1e-6).  A second table explains the tail: the worst roots are spurious solutions
 whose camera centre nearly coincides with one of the six points, so that ``|P X| / (|P| |X|)``
-is small and any double-precision evaluation of ``P X`` loses digits.  Uses the batch solver,
+is small and any double-precision evaluation of ``P X`` loses digits; the point that carries the
+largest error is counted (5 or 6, whose images are sums of P's columns, not a basis point).  Uses the batch solver,
 which is the same formulation as the scalar one (tested to agree).
 
     python benchmarks/accuracy.py [--problems 100000]
@@ -43,13 +44,16 @@ def measure(views, truth, method):
     scale = np.linalg.norm(result.cameras, axis=(-2, -1))[..., None] * np.linalg.norm(
         frame, axis=-1)[:, :, None, :]
     conditioning = np.min((np.linalg.norm(x, axis=-1) / scale).reshape(len(x), 3, -1), -1)
-    error = np.abs(x[..., :2] / x[..., 2:] - views[:, None]).max(axis=(2, 3, 4))  # (N, 3)
+    per_point = np.abs(x[..., :2] / x[..., 2:] - views[:, None]).max(axis=(2, 4))  # (N, 3, 6)
+    error = per_point.max(axis=2)                                                  # (N, 3)
     relative = np.linalg.norm(inv - truth[:, None], axis=-1) / np.linalg.norm(truth, axis=-1)[:, None]
     best = np.nanargmin(np.where(np.isnan(relative), np.inf, relative), axis=1)
     rows = np.arange(len(views))
     worst_root = np.nanargmax(np.where(np.isnan(error), -1, error), axis=1)
+    worst_point = np.argmax(np.nan_to_num(per_point[rows, worst_root], nan=-1.0), axis=1)
     return {"worst": np.nanmax(error, axis=1), "true": error[rows, best],
-            "relative": relative[rows, best], "conditioning": conditioning[rows, worst_root]}
+            "relative": relative[rows, best], "conditioning": conditioning[rows, worst_root],
+            "worst_point": worst_point + 1}
     # (padding rows are NaN throughout; nan-aware reductions skip them)
 
 
@@ -78,6 +82,10 @@ def main(argv=None) -> None:
     print(f"| | problems | median conditioning |\n|---|---|---|\n"
           f"| worst root > 1e-9 px | {tail.sum()} | {np.median(r['conditioning'][tail]):.1e} |\n"
           f"| worst root <= 1e-9 px | {(~tail).sum()} | {np.median(r['conditioning'][~tail]):.1e} |")
+    points = np.bincount(r["worst_point"][tail], minlength=7)[1:]
+    print("Point with the largest error in those problems (points 1-4 are the basis, each imaged "
+          "by one column of P; points 5 and 6 by sums of columns): "
+          + ", ".join(f"point {k + 1}: {count}" for k, count in enumerate(points)))
 
 
 if __name__ == "__main__":
