@@ -15,9 +15,9 @@ held (scale); each point has its largest coordinate held (scale).  In one fixed 
 adjustment can stop short of the minimum (on a synthetic test with outliers at cost 2908.14, where
 SciPy's ``least_squares`` on all entries reaches 2901.10), so after each convergence the gauge is
 chosen afresh at the current estimate and the adjustment resumed, until a restart no longer lowers
-the cost.  The image coordinates are normalised first (centroid 0 per view,
-one common scale, Hartley's conditioning), which leaves the minima where they are: on Model House
-the adjustment then converges in 925 evaluations, where in pixels it was still moving after 5000.
+the cost.  The image coordinates are normalised first (centroid 0 per view, one common scale,
+Hartley's conditioning), which leaves the minima where they are: on Model House the adjustment
+then converges in 925 evaluations, where in pixels it was still moving after 5000.
 """
 
 from __future__ import annotations
@@ -175,9 +175,6 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
         raise ValueError(f"`max_nfev` must be a positive integer, got {max_nfev!r}")
     rms_before = _rms(cameras, points, tracks)
     V = len(tracks)
-    # The gauge holds some entries fixed, which walls off minima where a held entry should
-    # pass through zero; so after each convergence the gauge is chosen afresh and the
-    # adjustment resumed, until a restart no longer lowers the cost.
     # normalised image coordinates (Hartley): centroid 0 per view, one common scale, so that
     # the cost is the pixel cost times scale^2 and has the same minima
     centre = tracks.mean(axis=1)                                            # (V, 2)
@@ -188,6 +185,8 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
     similarity[:, 2, 2] = 1.0
     normalised = scale * (tracks - centre[:, None])
     cameras = similarity @ cameras
+    # one fixed gauge can stop short of the minimum: after each convergence the gauge is chosen
+    # afresh and the adjustment resumed, until a restart no longer lowers the cost
     evaluations, previous, converged = 0, np.inf, None
     while evaluations < max_nfev:
         cameras, points, message, used, cost = _adjust_in_gauge(

@@ -95,7 +95,9 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
     for _ in range(2):                                        # Newton on the monic cubic
         value = ((z + b) * z + c) * z + d
         slope = (3 * z + 2 * b) * z + c
-        z -= np.divide(value, slope, out=np.zeros_like(value), where=slope != 0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(slope != 0, value / slope, 0)
+        z = z - step
     scale = 1 / np.maximum(np.abs(z), 1)                      # to max(|x|, |t|) = 1
     z, scale = z * scale, scale + 0j
     pairs = np.where(flip, np.stack([scale, z]), np.stack([z, scale]))
