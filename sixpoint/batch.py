@@ -24,7 +24,8 @@ from .polish import polish_points
 from .routes import p5_pencil, quan_cubic
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
-__all__ = ["ROUTES", "DEFAULT_METHOD", "REAL_TOLERANCE", "POLISH_STEPS", "BatchSolutions",
+__all__ = ["ROUTES", "DEFAULT_METHOD", "REAL_TOLERANCE", "POLISH_STEPS", "ROOT_NEWTON_STEPS",
+           "BatchSolutions",
            "solve_three_views_batch", "solve_kernel", "kernel_layout", "cameras_from_points",
            "canonical_views"]
 
@@ -40,6 +41,12 @@ REAL_TOLERANCE = 1e-8
 #: missing solution), so it is not polished; the paper's route needs 3 (with 2 steps its
 #: 99.9th percentile worst reprojection rises from 7e-9 to 1e-8 px, with 1 to 1e-6 px).
 POLISH_STEPS = {"cubic": 3, "p5": 0}
+#: Newton steps on each route's binary cubic, after the closed-form roots.  Measured on
+#: ``benchmarks/accuracy.py`` (10^5 problems): on the pencil route 1 step gives the same table as
+#: 2 (99.9th percentile worst root 4.3e-9 against 4.7e-9 px, true root 6.4e-10 against 6.5e-10,
+#: none missing) for 3-4 % less time; on the paper's route 1 step lengthens the tail (7.6e-9
+#: against 6.6e-9 px), so it keeps 2.
+ROOT_NEWTON_STEPS = {"cubic": 2, "p5": 1}
 _CHUNK = 1 << 13
 
 
@@ -191,7 +198,7 @@ def _kernel(p5, p6, inverse, bad, method, complex_roots):
     degenerate = np.any(bad | zero, axis=0) | dependent
     invariants = np.where(degenerate, _PLACEHOLDER, invariants)
     cubic, back_substitute = ROUTES[method](invariants)
-    roots, valid = homogeneous_cubic_roots(cubic)                      # (2, 3, N), max |.| = 1
+    roots, valid = homogeneous_cubic_roots(cubic, ROOT_NEWTON_STEPS[method])  # (2, 3, N)
     is_real = np.all(np.abs(roots.imag) <= REAL_TOLERANCE, axis=0)    # (3, N)
     if complex_roots:
         found = back_substitute(np.where(is_real, roots.real + 0j, roots))   # (4, 3, N)

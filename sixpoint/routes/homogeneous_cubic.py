@@ -48,7 +48,7 @@ def cauchy_bounds(coefficients) -> tuple[float, float]:
     return float(lower), float(upper)
 
 
-def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
+def homogeneous_cubic_roots(coefficients, newton_steps: int = 2) -> tuple[np.ndarray, np.ndarray]:
     """The three roots ``(x, t)`` of binary cubics, each scaled to ``max(|x|, |t|) = 1``.
 
     Parameters
@@ -56,6 +56,8 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
     coefficients : array_like, shape (4, ...)
         ``a1 .. a4`` of ``a1 x^3 + a2 x^2 t + a3 x t^2 + a4 t^3`` (real); the trailing axes
         are the batch.
+    newton_steps : int
+        Newton steps on the monic cubic after the closed form.
 
     Returns
     -------
@@ -92,7 +94,7 @@ def homogeneous_cubic_roots(coefficients) -> tuple[np.ndarray, np.ndarray]:
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(u != 0, u - p / (3 * u), 0)
     z = t - b / 3
-    for _ in range(2):                                        # Newton on the monic cubic
+    for _ in range(newton_steps):                             # Newton on the monic cubic
         value = ((z + b) * z + c) * z + d
         slope = (3 * z + 2 * b) * z + c
         with np.errstate(divide="ignore", invalid="ignore"):
