@@ -3,9 +3,11 @@
 One core (thread counts pinned to 1 before numpy loads).  Prints microseconds per solve for
 the scalar call and for the batch solver at N = 10^3 .. 10^6, the peer -- OpenCV's
 ``findFundamentalMat(..., cv2.FM_7POINT)`` per call on seven points, the two-view minimal
-solver -- and the ratios, plus the peak memory per problem of the batch (tracemalloc).
+solver -- and the ratios, plus the peak memory per problem of the batch (tracemalloc).  Each time is
+the best of ``--repeat`` runs; the peer's runs alternate with the batch's, so that both see the
+machine in the same state, and its best run is the one compared.
 
-    python benchmarks/speed.py [--max-n 1000000] [--repeat 3]
+    python benchmarks/speed.py [--max-n 1000000] [--repeat 5]
 """
 
 import os
@@ -40,19 +42,28 @@ def generic_views(count, rng=0):
     return views + rng.uniform(-0.5, 0.5, views.shape)
 
 
-def peer_microseconds(repeat, calls=2000):
-    import cv2
-    problems = [random_problem(rng=s, n_points=7, n_views=2) for s in range(calls)]
-    pairs = [(p.views[0].astype(np.float64), p.views[1].astype(np.float64)) for p in problems]
-    run = lambda: [cv2.findFundamentalMat(a, b, cv2.FM_7POINT) for a, b in pairs]
-    run()
-    return best_time(run, repeat) / calls * 1e6, cv2.__version__
+class Peer:
+    """OpenCV's seven-point solver on ``calls`` problems, timed whenever asked; ``best`` is the
+    fastest run so far (us per call), so that runs between the batch timings share the machine's
+    state with them."""
+
+    def __init__(self, calls=2000):
+        import cv2
+        problems = [random_problem(rng=s, n_points=7, n_views=2) for s in range(calls)]
+        pairs = [(p.views[0].astype(np.float64), p.views[1].astype(np.float64)) for p in problems]
+        self.run = lambda: [cv2.findFundamentalMat(a, b, cv2.FM_7POINT) for a, b in pairs]
+        self.calls, self.version, self.best = calls, cv2.__version__, np.inf
+        self.run()
+
+    def time(self, repeat=1):
+        self.best = min(self.best, best_time(self.run, repeat) / self.calls * 1e6)
+        return self.best
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-n", type=int, default=10 ** 6)
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args(argv)
     try:
         from threadpoolctl import threadpool_info
@@ -60,29 +71,36 @@ def main(argv=None):
     except ImportError:
         threads = "threadpoolctl not installed; thread variables set to 1"
     print(f"threads: {threads}")
-    peer, cv_version = peer_microseconds(args.repeat)
+    peer = Peer()
+    peer.time(args.repeat)
     scalar_views = generic_views(300)
     solve_three_views(scalar_views[0])
     scalar = best_time(lambda: [solve_three_views(v) for v in scalar_views], args.repeat)
     scalar = scalar / len(scalar_views) * 1e6
-    print(f"peer: OpenCV {cv_version} findFundamentalMat(FM_7POINT), 7 points, per call")
-    print("| solver | N | us per solve | peer / this | peak memory per problem (B) |")
-    print("|---|---|---|---|---|")
-    print(f"| OpenCV FM_7POINT (peer) | 1 | {peer:.2f} | 1.00 | - |")
-    print(f"| solve_three_views (scalar) | 1 | {scalar:.1f} | {peer / scalar:.3f} | - |")
+    rows = [("solve_three_views (scalar)", 1, scalar, "-")]
     n = 1000
     while n <= args.max_n:
         views = generic_views(n)
         solve_three_views_batch(views[:10])
-        elapsed = best_time(lambda: solve_three_views_batch(views), args.repeat)
+        times = []
+        for _ in range(args.repeat):          # the batch and the peer in turn
+            times.append(best_time(lambda: solve_three_views_batch(views), 1))
+            peer.time()
         tracemalloc.start()
         solve_three_views_batch(views)
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
-        per_solve = elapsed / n * 1e6
-        print(f"| solve_three_views_batch | {n} | {per_solve:.3f} | {peer / per_solve:.2f} "
-              f"| {peak / n:.0f} |")
+        rows.append(("solve_three_views_batch", n, min(times) / n * 1e6, f"{peak / n:.0f}"))
         n *= 10
+    print(f"peer: OpenCV {peer.version} findFundamentalMat(FM_7POINT), 7 points, per call "
+          "(the best of its runs, which alternate with the batch's)")
+    print("| solver | N | us per solve | peer / this | peak memory per problem (B) |")
+    print("|---|---|---|---|---|")
+    print(f"| OpenCV FM_7POINT (peer) | 1 | {peer.best:.2f} | 1.00 | - |")
+    for name, count, per_solve, memory in rows:
+        digits = 1 if count == 1 else 3
+        print(f"| {name} | {count} | {per_solve:.{digits}f} | {peer.best / per_solve:.3g} "
+              f"| {memory} |")
 
 
 if __name__ == "__main__":
