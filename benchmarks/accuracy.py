@@ -6,8 +6,8 @@ the true invariants, and the share of problems where the true solution is missin
 error above 1e-6).  A second table explains the tail: the worst roots are spurious solutions
 whose camera centre nearly coincides with one of the six points, so that ``|P X| / (|P| |X|)``
 is small and any double-precision evaluation of ``P X`` loses digits; the point that carries the
-largest error is counted (5 or 6, whose images are sums of P's columns, not a basis point).  Uses the batch solver,
-which is the same formulation as the scalar one (tested to agree).
+largest error is counted (almost always 5 or 6, whose images are sums of P's columns).  Uses the
+batch solver, which is the same formulation as the scalar one (tested to agree).
 
     python benchmarks/accuracy.py [--problems 100000]
 """
