@@ -4,8 +4,8 @@ One core (thread counts pinned to 1 before numpy loads).  Prints microseconds pe
 the scalar call and for the batch solver at N = 10^3 .. 10^6, the peer -- OpenCV's
 ``findFundamentalMat(..., cv2.FM_7POINT)`` per call on seven points, the two-view minimal
 solver -- and the ratios, plus the peak memory per problem of the batch (tracemalloc).  Each time is
-the best of ``--repeat`` runs; the peer's runs alternate with the batch's, so that both see the
-machine in the same state, and its best run is the one compared.
+the best of ``--repeat`` runs; the peer's runs alternate with the batch's (two calls each, the
+second warm), so that both see the machine in the same state, and its best run is the one compared.
 
     python benchmarks/speed.py [--max-n 1000000] [--repeat 5]
 """
@@ -83,8 +83,8 @@ def main(argv=None):
         views = generic_views(n)
         solve_three_views_batch(views[:10])
         times = []
-        for _ in range(args.repeat):          # the batch and the peer in turn
-            times.append(best_time(lambda: solve_three_views_batch(views), 1))
+        for _ in range(args.repeat):          # the batch and the peer in turn (the batch twice,
+            times.append(best_time(lambda: solve_three_views_batch(views), 2))   # warm)
             peer.time()
         tracemalloc.start()
         solve_three_views_batch(views)
