@@ -83,8 +83,9 @@ def main(argv=None):
         views = generic_views(n)
         solve_three_views_batch(views[:10])
         times = []
-        for _ in range(args.repeat):          # the batch and the peer in turn (the batch twice,
-            times.append(best_time(lambda: solve_three_views_batch(views), 2))   # warm)
+        # the batch and the peer in turn; the batch twice, the second call warm
+        for _ in range(args.repeat):
+            times.append(best_time(lambda: solve_three_views_batch(views), 2))
             peer.time()
         tracemalloc.start()
         solve_three_views_batch(views)
