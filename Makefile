@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 
-.PHONY: setup reproduce test benchmark clean execute/%
+.PHONY: setup reproduce test test-notebooks benchmark clean execute/%
 
 setup: $(STAMP)
 
@@ -44,6 +44,10 @@ endif
 
 test: $(STAMP)
 	$(PY) -m pytest sixpoint tests README.md
+	$(MAKE) test-notebooks
+
+# The notebooks alone, e.g. under another numeric back-end (see .ci/run).
+test-notebooks: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
 	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
 

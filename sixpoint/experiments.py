@@ -272,7 +272,8 @@ def monte_carlo_table(triplet, levels=NOISE_LEVELS, draws=1000, rng=0) -> pd.Dat
 
 def triplet_spread_deg(triplet, parameters=None) -> float:
     """Camera distance of a triplet: the largest angle (deg) between two of its centres,
-    seen from the rig's target.
+    seen from the rig's target, rounded to 1e-9 deg so that triplets of equal spread tie
+    exactly on every machine.
 
     Examples
     --------
@@ -282,8 +283,8 @@ def triplet_spread_deg(triplet, parameters=None) -> float:
     parameters = load_rig_parameters() if parameters is None else parameters
     rays = rig_centres(parameters)[[v - 1 for v in triplet]] - np.asarray(parameters["target_cm"])
     rays /= np.linalg.norm(rays, axis=1, keepdims=True)
-    return float(max(np.degrees(np.arccos(np.clip(rays[a] @ rays[b], -1, 1)))
-                     for a, b in itertools.combinations(range(3), 2)))
+    return round(float(max(np.degrees(np.arccos(np.clip(rays[a] @ rays[b], -1, 1)))
+                           for a, b in itertools.combinations(range(3), 2))), 9)
 
 
 def distance_study(noise=1.5, draws=100, rng=0, progress=None) -> pd.DataFrame:

@@ -36,7 +36,10 @@ __all__ = ["BundleResult", "bundle_adjust"]
 class BundleResult:
     """Refined ``cameras`` (V, 3, 4) and ``points`` (n, 4) (in the gauge frame), the RMS
     reprojection error before and after (px), the optimiser's status message and its number of
-    residual evaluations."""
+    residual evaluations.
+
+    ``evaluations`` depends on rounding (the BLAS kernel, the CPU's SIMD width), so reports print
+    :attr:`converged` rather than the count."""
 
     cameras: np.ndarray
     points: np.ndarray
@@ -44,6 +47,11 @@ class BundleResult:
     rms_after: float
     message: str
     evaluations: int = 0
+
+    @property
+    def converged(self) -> bool:
+        """Whether the adjustment stopped at its convergence test (not at a limit)."""
+        return self.message.startswith("converged")
 
 
 def _gauge_frame(cameras):
