@@ -63,10 +63,7 @@ def predicted_relative_sd(views, orders, references, step=1e-5) -> np.ndarray:
     batch = base[:, :, orders].transpose(2, 0, 1, 3, 4).reshape(-1, 3, 6, 2)  # (O * 72, ...)
     result = solve_three_views_batch(batch)
     references = np.repeat(np.asarray(references, dtype=float), 72, axis=0)
-    inv = np.array([closest_in_batch(type(result)(result.invariants[i:i + 1],
-                                                  result.counts[i:i + 1],
-                                                  result.degenerate[i:i + 1]), references[i])[0][0]
-                    for i in range(len(batch))]).reshape(len(orders), 36, 2, 3)
+    inv = closest_in_batch(result, references)[0].reshape(len(orders), 36, 2, 3)
     jacobian = (inv[:, :, 0] - inv[:, :, 1]) / (2 * step)              # (O, 36, 3)
     sd = np.sqrt(np.sum(jacobian ** 2, axis=1) / 3)                    # variance 1/3 per coord
     return np.linalg.norm(sd, axis=1) / np.linalg.norm(np.asarray(references[::72]), axis=1)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import RELATIVE_TOLERANCE, _as_real_array
-from ._small import largest_entry, sum_first
+from ._small import dot, largest_entry, norm_first, sum_first
 from .cameras import camera_scale, canonical_camera, pixel_camera
 from .invariants import invariants_from_coordinates, normalize_relative_invariants
 from .polish import polish_points
@@ -25,9 +25,10 @@ from .routes import p5_pencil, quan_cubic
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
 __all__ = ["ROUTES", "DEFAULT_METHOD", "REAL_TOLERANCE", "POLISH_STEPS", "ROOT_NEWTON_STEPS",
-           "BatchSolutions",
-           "solve_three_views_batch", "solve_kernel", "kernel_layout", "cameras_from_points",
-           "canonical_views"]
+           "RESIDUAL_TOLERANCE", "BASE_POINT_TOLERANCE", "DUPLICATE_TOLERANCE",
+           "INFINITY_TOLERANCE", "BatchSolutions", "solve_three_views_batch", "solve_kernel",
+           "kernel_layout", "cameras_from_points", "canonical_views", "reprojection_residuals",
+           "invariants_of_points"]
 
 #: The solver routes: the paper's cubic (Sec. IV-B/C) and the P^5 pencil (Sec. IV-E).
 ROUTES = {"cubic": quan_cubic.route, "p5": p5_pencil.route}
@@ -47,6 +48,20 @@ POLISH_STEPS = {"cubic": 3, "p5": 0}
 #: none missing) for 3-4 % less time; on the paper's route 1 step lengthens the tail (7.6e-9
 #: against 6.6e-9 px), so it keeps 2.
 ROOT_NEWTON_STEPS = {"cubic": 2, "p5": 1}
+#: A root is a solution only when its cameras reproject the six input points within this
+#: fraction of the image scale (the largest absolute input coordinate of the problem): its
+#: backward error.  Generic problems stay far below it (``benchmarks/accuracy.py``).
+RESIDUAL_TOLERANCE = 1e-8
+#: A root this close (unit vectors, up to sign) to one of the quadrics' five base points -- the
+#: basis of P^3 and (1, 1, 1, 1), the images of points 1-5 -- is no solution: it puts point 6 on
+#: one of points 1-5.
+BASE_POINT_TOLERANCE = 1e-9
+#: Two real roots this close (unit vectors, up to sign) are one solution, returned once (the
+#: one of smaller residual): a double root splits by about the square root of the rounding.
+DUPLICATE_TOLERANCE = 1e-6
+#: A root whose |T| (unit vector) is at most this is a point 6 at infinity in the frame of
+#: points 1-5 (in the plane of points 1, 2, 3): T is set to 0 and its invariants are infinite.
+INFINITY_TOLERANCE = 1e-13
 _CHUNK = 1 << 13
 
 
@@ -55,13 +70,13 @@ def _det2(x, y, a, b, c):
     return (x[b] - x[a]) * (y[c] - y[a]) - (x[c] - x[a]) * (y[b] - y[a])
 
 
-def canonical_views(points: np.ndarray, with_inverse: bool = True):
+def canonical_views(points: np.ndarray):
     """Closed-form plane collineations of points 1-4, components first.
 
     ``points`` (6, 3, ...): six homogeneous image points per view (the trailing axes are the
     batch, e.g. views and problems).  Returns ``p5``, ``p6`` (3, ...) the canonical coordinates
-    (up to scale), ``inverse`` (3, 3, ...) the Appendix's ``A^-1`` in the caller's coordinates
-    (None unless ``with_inverse``), and ``bad`` (...) flags: a point at infinity, two
+    (up to scale), ``inverse`` (3, 3, ...) the Appendix's ``A^-1`` in the caller's coordinates,
+    and ``bad`` (...) flags: a point at infinity, two
     coincident points, or three collinear basis points.
 
     Examples
@@ -86,8 +101,6 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     scale = np.where(spread > 0, 1 / np.sqrt(spread), 1.0)
     nx *= scale
     ny *= scale
-    if not with_inverse:
-        del x, y                                                           # bound the memory
     # coincident points: the pairs with point 5 or 6 (two coincident basis points make a zero
     # basis triangle, flagged below as collinear)
     dx, dy = nx[:4] - nx[4], ny[:4] - ny[4]
@@ -109,13 +122,11 @@ def canonical_views(points: np.ndarray, with_inverse: bool = True):
     m1, m2, m3 = l2 * l3, l1 * l3, l1 * l2
     p5, p6 = (np.stack([_det2(nx, ny, p, 1, 2) * m1, _det2(nx, ny, 0, p, 2) * m2,
                         _det2(nx, ny, 0, 1, p) * m3]) for p in (4, 5))
-    inverse = None
-    if with_inverse:
-        # Appendix: A^-1 = (q1 Δ423, q2 Δ143, q3 Δ124); the normalising similarity cancels
-        # into a common factor, so q_k are the caller's Euclidean points
-        ones = np.ones_like(x[0])
-        inverse = np.stack([np.stack([x[k] * l, y[k] * l, ones * l], axis=0)
-                            for k, l in enumerate((l1, l2, l3))], axis=1)
+    # Appendix: A^-1 = (q1 Δ423, q2 Δ143, q3 Δ124); the normalising similarity cancels into a
+    # common factor, so q_k are the caller's Euclidean points
+    ones = np.ones_like(x[0])
+    inverse = np.stack([np.stack([x[k] * l, y[k] * l, ones * l], axis=0)
+                        for k, l in enumerate((l1, l2, l3))], axis=1)
     return p5, p6, inverse, at_infinity | coincident | collinear
 
 
@@ -155,61 +166,194 @@ def kernel_layout(views) -> np.ndarray:
 
 
 def solve_kernel(points: np.ndarray, method: str = DEFAULT_METHOD,
-                 complex_roots: bool = True, with_inverse: bool = True) -> dict:
-    """All three roots of problems ``points`` (6, 3, 3, N), homogeneous and finite.
+                 complex_roots: bool = True) -> dict:
+    """All three roots of problems ``points`` (6, 3, 3, N), homogeneous and finite, certified.
 
     The kernel's arrays are components first, batch last (see :mod:`sixpoint._small`):
     ``points[k, c, v, n]`` is coordinate ``c`` of point ``k`` in view ``v`` of problem ``n``
     (:func:`kernel_layout` makes it from the usual (N, 3, 6, 2|3)).  With
-    ``complex_roots=False`` only the real roots are back-substituted and polished, in real
-    arithmetic (the batch solver's case); the complex ones come back as a finite stand-in.
+    ``complex_roots=False`` only the real roots are back-substituted and polished (the batch
+    solver's case); the complex ones come back as a finite stand-in.  Real roots are always
+    computed in real arithmetic, complex ones in complex arithmetic.
 
-    Returns a dict of arrays: ``points`` (4, 3, N) the roots (real with ``complex_roots=False``),
-    ``is_real`` (3, N), ``degenerate`` (N,), ``invariants`` (6, 3, N), ``p5``, ``p6`` (3, 3, N)
-    and ``inverse`` (3, 3, 3, N).
+    Every root gets its certificate, ``residual``: the largest distance between an input point
+    and its reprojection through the root's cameras (:func:`reprojection_residuals`).  ``accepted`` keeps the
+    roots that are solutions: residual at most :data:`RESIDUAL_TOLERANCE` times the problem's
+    ``scale`` (its largest absolute input coordinate), not at a base point of the quadrics
+    (:data:`BASE_POINT_TOLERANCE`), real ones not repeating an earlier root
+    (:data:`DUPLICATE_TOLERANCE`); a problem is ``degenerate`` when no real root is accepted.
+
+    Returns a dict of arrays: ``points`` (4, 3, N) the roots, unit norm, with ``T = 0`` at
+    infinity (real with ``complex_roots=False``), ``is_real`` (3, N), ``accepted`` (3, N),
+    ``residual`` (3, N) in the input's units (inf where a projection vanishes), ``scale`` (N,),
+    ``degenerate`` (N,), ``invariants`` (6, 3, N), ``p5``, ``p6`` (3, 3, N) and ``inverse``
+    (3, 3, 3, N); :func:`cameras_from_points` gives the cameras.
 
     Examples
     --------
     >>> from sixpoint.simulation import random_problem
     >>> views = random_problem(rng=0).views
     >>> out = solve_kernel(kernel_layout(views[None]))
-    >>> out["points"].shape, out["is_real"].T.tolist(), out["degenerate"].tolist()
+    >>> out["points"].shape, out["accepted"].T.tolist(), out["degenerate"].tolist()
     ((4, 3, 1), [[True, True, True]], [False])
+    >>> bool(np.all(out["residual"] < 1e-9 * out["scale"]))
+    True
     """
     with np.errstate(all="ignore"):  # degenerate problems are flagged, not warned about
-        p5, p6, inverse, bad = canonical_views(points, with_inverse)  # (3, V, N), (V, N)
+        image = points[:, :2] / points[:, 2:]                         # (6, 2, V, N) Euclidean
+        p5, p6, inverse, bad = canonical_views(points)                # (3, V, N), (V, N)
     del points                         # freed here when the caller passed a temporary
-    return _kernel(p5, p6, inverse, bad, method, complex_roots)
+    result = _kernel(p5, p6, inverse, bad, method, complex_roots)
+    _certify(result, image, complex_roots)
+    return result
 
 
 _PLACEHOLDER = (np.eye(3, 6) + 0.1).T[..., None]   # invariants that keep degenerate rows finite
+
+
+def _independent_volume(invariants):
+    """``sigma_1 sigma_2 sigma_3`` of the three unit rows (6, 3, N), by modified Gram-Schmidt:
+    accurate to rounding, unlike the determinant of their Gram matrix."""
+    r0, r1, r2 = invariants[:, 0], invariants[:, 1], invariants[:, 2]
+    r1 = r1 - dot(r0, r1) * r0
+    n1 = norm_first(r1)
+    q1 = r1 / np.where(n1 > 0, n1, 1.0)
+    r2 = r2 - dot(r0, r2) * r0
+    r2 = r2 - dot(q1, r2) * q1
+    return n1 * norm_first(r2)
 
 
 @np.errstate(all="ignore")
 def _kernel(p5, p6, inverse, bad, method, complex_roots):
     invariants, zero = normalize_relative_invariants(invariants_from_coordinates(p5, p6),
                                                      signed=False)
-    gram = sum_first(invariants[:, :, None] * invariants[:, None, :])  # (V, V, N)
-    det = (gram[0, 0] * (gram[1, 1] * gram[2, 2] - gram[1, 2] ** 2)
-           - gram[0, 1] * (gram[0, 1] * gram[2, 2] - gram[1, 2] * gram[0, 2])
-           + gram[0, 2] * (gram[0, 1] * gram[1, 2] - gram[1, 1] * gram[0, 2]))
-    dependent = det < RELATIVE_TOLERANCE ** 2 * (gram[0, 0] + gram[1, 1] + gram[2, 2]) ** 3
-    del gram, det
+    dependent = ~(_independent_volume(invariants) >= RELATIVE_TOLERANCE)   # NaN: dependent
     degenerate = np.any(bad | zero, axis=0) | dependent
     invariants = np.where(degenerate, _PLACEHOLDER, invariants)
     cubic, back_substitute = ROUTES[method](invariants)
     roots, valid = homogeneous_cubic_roots(cubic, ROOT_NEWTON_STEPS[method])  # (2, 3, N)
     is_real = np.all(np.abs(roots.imag) <= REAL_TOLERANCE, axis=0)    # (3, N)
-    if complex_roots:
-        found = back_substitute(np.where(is_real, roots.real + 0j, roots))   # (4, 3, N)
-    else:  # the real roots only, in real arithmetic (the others get a stand-in, ignored)
-        found = back_substitute(np.where(is_real, roots.real, 1.0))
+    # the real roots in real arithmetic (the others get a stand-in), so that a real root is the
+    # same whether or not the complex ones are asked for
+    found = back_substitute(np.where(is_real, roots.real, 1.0))            # (4, 3, N)
     if POLISH_STEPS[method]:
         found = polish_points(found, invariants, POLISH_STEPS[method])
-    finite = np.all(np.isfinite(found), axis=0) | (False if complex_roots else ~is_real)
-    degenerate |= ~valid | ~np.all(finite, axis=0)
-    return {"points": found, "is_real": is_real & ~degenerate, "degenerate": degenerate,
-            "invariants": invariants, "p5": p5, "p6": p6, "inverse": inverse}
+    if complex_roots and not np.all(is_real):
+        complex_found = back_substitute(np.where(is_real, 1.0 + 0j, roots))
+        if POLISH_STEPS[method]:
+            complex_found = polish_points(complex_found, invariants, POLISH_STEPS[method])
+        found = np.where(is_real, found, complex_found)
+    finite = np.all(np.isfinite(found), axis=0)
+    found = np.where(finite, found, 1.0)                  # non-finite roots are not accepted
+    degenerate |= ~valid
+    return {"points": found, "is_real": is_real & ~degenerate, "finite": finite,
+            "degenerate": degenerate, "invariants": invariants, "p5": p5, "p6": p6,
+            "inverse": inverse}
+
+
+def _image_distance(projected, image):
+    """Distance (...) between homogeneous image points (3, ...) and Euclidean ones (2, ...);
+    the modulus of the complex distance for complex points; NaN or inf where the projection
+    vanishes or is not finite."""
+    du = projected[0] / projected[2] - image[0]
+    dv = projected[1] / projected[2] - image[1]
+    if np.iscomplexobj(du):
+        du, dv = np.abs(du), np.abs(dv)
+    return np.sqrt(du * du + dv * dv)
+
+
+def _apply(matrix, vector):
+    """``matrix @ vector`` for (3, 3, ...) and (3, ...) arrays, broadcasting the batch axes."""
+    return np.stack([sum_first([matrix[i, m] * vector[m] for m in range(3)]) for i in range(3)])
+
+
+def reprojection_residuals(points, p5, p6, inverse, image):
+    """Largest distance (R, ...) between the six input points and their reprojections.
+
+    The cameras of roots ``points`` (4, R, ...) are ``A^-1 C`` (Sec. V-A) per view, with the
+    canonical images ``p5``, ``p6`` (3, V, ...), the Appendix's ``inverse`` ``A^-1``
+    (3, 3, V, ...) and the input points ``image`` (6, 2, V, ...), Euclidean.  Points 1-3 are
+    imaged by one column of the camera each, ``c_mm`` times a column of ``A^-1``, exact to
+    rounding unless ``c_mm`` vanishes (then inf); point 4 by ``A^-1 (1, 1, 1)``; points 5 and 6
+    by ``A^-1 (C X)``.  Complex roots give the modulus of the complex distance.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> layout = kernel_layout(random_problem(rng=0).views[None])
+    >>> out = solve_kernel(layout)
+    >>> residual = reprojection_residuals(out["points"], out["p5"], out["p6"], out["inverse"],
+    ...                                   layout[:, :2])
+    >>> residual.shape, bool(residual.max() < 1e-9)
+    ((3, 1), True)
+    """
+    points = points[:, :, None]                                       # (4, R, 1, ...)
+    p5, p6, inverse = p5[:, None], p6[:, None], inverse[:, :, None]   # (3, 1, V, ...)
+    with np.errstate(all="ignore"):
+        diagonal = p5 * camera_scale(points, p5, p6) - 1              # C's c_mm, (3, R, V, ...)
+        fourth = _image_distance(sum_first([inverse[:, m] for m in range(3)]), image[3])
+        worst = np.maximum(_image_distance(_apply(inverse, diagonal + 1), image[4]),
+                           _image_distance(_apply(inverse, diagonal * points[:3] + points[3]),
+                                           image[5]))
+        worst = np.maximum(worst, fourth)
+        worst[diagonal[0] * diagonal[1] * diagonal[2] == 0] = np.inf   # a vanishing column
+        worst = np.max(worst, axis=1)                                  # over the views
+    return np.where(np.isnan(worst), np.inf, worst)
+
+
+def _distance_up_to_sign(a, b):
+    """``min |a -+ b|`` over the leading axis for real unit vectors (4, ...)."""
+    return np.minimum(norm_first(a - b), norm_first(a + b))
+
+
+def _base_point_distance(points):
+    """Distance (R, ...) of roots (4, R, ...) (unit norm, real or complex, up to a scalar) to the
+    nearest base point of the quadrics: the basis of P^3 and (1, 1, 1, 1) / 2."""
+    square = np.abs(points) ** 2
+    to_basis = np.sqrt(np.minimum(                 # the three smallest squares, summed directly
+        np.minimum(square[1] + square[2] + square[3], square[0] + square[2] + square[3]),
+        np.minimum(square[0] + square[1] + square[3], square[0] + square[1] + square[2])))
+    total = sum_first(points)                                # aligns the phase with (1,1,1,1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        aligned = points * (np.conj(total) / np.abs(total))
+    return np.minimum(to_basis, np.where(total != 0, norm_first(aligned - 0.5), np.inf))
+
+
+def _certify(result, image, complex_roots):
+    """Add residuals and the accepted roots to the kernel's ``result`` (in place)."""
+    points = result["points"]
+    at_infinity = np.abs(points[3]) <= INFINITY_TOLERANCE
+    points[3] = np.where(at_infinity, 0, points[3])
+    residual = reprojection_residuals(points, result["p5"], result["p6"], result["inverse"],
+                                      image)                                # (3, N)
+    scale = np.max(np.abs(image).reshape(-1, image.shape[-1]), axis=0)      # (N,)
+    usable = result["finite"] & (result["is_real"] | complex_roots)
+    accepted = (usable & (residual <= RESIDUAL_TOLERANCE * scale)
+                & (_base_point_distance(points) > BASE_POINT_TOLERANCE) & ~result["degenerate"])
+    real_points, real = points.real, result["is_real"]
+    for a, b in ((0, 1), (0, 2), (1, 2)):           # a repeated real root is returned once
+        same = (_distance_up_to_sign(real_points[:, a], real_points[:, b]) <= DUPLICATE_TOLERANCE)
+        same &= accepted[a] & accepted[b] & real[a] & real[b]
+        first_better = residual[a] <= residual[b]
+        accepted[b] &= ~(same & first_better)
+        accepted[a] &= ~(same & ~first_better)
+    result["degenerate"] = result["degenerate"] | ~np.any(accepted & real, axis=0)
+    result.update(residual=residual, accepted=accepted, scale=scale)
+
+
+def invariants_of_points(points):
+    """``(X/T, Y/T, Z/T)`` (3, ...) of points (4, ...): +-inf (the sign of X, Y, Z) where
+    ``T = 0``, the point at infinity.
+
+    Examples
+    --------
+    >>> invariants_of_points(np.array([[1.0, 2.0], [-2.0, 0.0], [3.0, 1.0], [2.0, 0.0]])).T.tolist()
+    [[0.5, -1.0, 1.5], [inf, inf, inf]]
+    """
+    xyz, t = points[:3], points[3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = xyz / np.where(t == 0, 1, t)
+    return np.where(t == 0, np.copysign(np.inf, xyz.real), ratio)
 
 
 @dataclass(frozen=True)
@@ -220,12 +364,19 @@ class BatchSolutions:
     ----------
     invariants : ndarray, shape (N, 3, 3)
         ``(alpha, beta, gamma)`` of each real solution, sorted by ``alpha``; NaN rows pad the
-        missing solutions.
+        missing solutions.  A point 6 at infinity in the frame of points 1-5 (``T = 0``) has
+        infinite invariants (+-inf by the sign of X, Y, Z).
     counts : ndarray of int, shape (N,)
         Number of real solutions (0 for a degenerate problem).
     degenerate : ndarray of bool, shape (N,)
         Problems that were not solved: non-finite input, a point at infinity, coincident
-        points, three collinear basis points in a view, dependent views, or a degenerate cubic.
+        points, three collinear basis points in a view, dependent views, a degenerate cubic,
+        or no root that reprojects the six points (:data:`RESIDUAL_TOLERANCE`).
+    residuals : ndarray, shape (N, 3)
+        Each solution's certificate: the largest distance (input units, px for pixels) between
+        an input point and its reprojection through the solution's cameras (NaN padded).
+    points : ndarray, shape (N, 3, 4)
+        Each solution's point 6, ``(X, Y, Z, T)`` with unit norm (NaN padded).
     cameras : ndarray, shape (N, 3, 3, 3, 4), or None
         Per solution, the three pixel cameras (NaN padded); only with ``return_cameras=True``.
     """
@@ -233,6 +384,8 @@ class BatchSolutions:
     invariants: np.ndarray
     counts: np.ndarray
     degenerate: np.ndarray
+    residuals: np.ndarray
+    points: np.ndarray
     cameras: np.ndarray | None = None
 
 
@@ -243,8 +396,7 @@ def _solve_chunk(views: np.ndarray, method: str, return_cameras: bool):
     if not np.all(usable):
         views = np.where(usable[:, None, None, None], views, 1.0)
     # the layout is passed on, not kept here: the kernel frees it once it has the canonical views
-    result = solve_kernel(kernel_layout(views), method, complex_roots=False,
-                          with_inverse=return_cameras)
+    result = solve_kernel(kernel_layout(views), method, complex_roots=False)
     with np.errstate(all="ignore"):
         return _collect(result, usable, return_cameras)
 
@@ -262,25 +414,28 @@ def _sort_roots(key, arrays):
 
 
 def _collect(result, usable, return_cameras):
-    real = result["is_real"] & usable                                    # (3, n)
+    real = result["accepted"] & result["is_real"] & usable               # (3, n)
     point = result["points"].real                                        # (4, 3, n)
-    if return_cameras:                                 # the sign of the point fixes the cameras'
-        point = point * np.where(largest_entry(point) < 0, -1.0, 1.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        invariants = np.where(real, point[:3] / point[3], np.nan)        # (3, 3, n)
+    sign = np.where(largest_entry(point) < 0, -1.0, 1.0)                 # (3, n)
+    point = np.where(real, point * sign, np.nan)
+    invariants = invariants_of_points(point)                             # (3, 3, n)
+    residual = np.where(real, result["residual"], np.nan)
     key = np.where(real, invariants[0], np.inf)
-    roots_first = [np.swapaxes(invariants, 0, 1), real]
+    key = np.where(np.isnan(key), np.inf, key)
+    roots_first = [np.swapaxes(invariants, 0, 1), real, residual, np.swapaxes(point, 0, 1)]
+    if return_cameras:                                 # (R, 3, 4, V, n), signed like the point
+        cameras = cameras_from_points(np.where(real, point, 1.0), result["p5"], result["p6"],
+                                      result["inverse"])
+        cameras = np.where(real[:, None, None, None], np.moveaxis(cameras, 2, 0)
+                           * sign[:, None, None, None], np.nan)
+        roots_first.append(cameras)
+    invariants, real, residual, point, *cameras = _sort_roots(key, roots_first)
     if return_cameras:
-        roots_first.append(np.swapaxes(point, 0, 1))
-    invariants, real, *point = _sort_roots(key, roots_first)
-    cameras = None
-    if return_cameras:
-        cameras = cameras_from_points(np.swapaxes(point[0], 0, 1), result["p5"], result["p6"],
-                                      result["inverse"])                 # (3, 4, R, V, n)
-        cameras = np.where(real[:, None], cameras, np.nan)
-        cameras = np.ascontiguousarray(np.transpose(cameras, (4, 2, 3, 0, 1)))
+        cameras = np.ascontiguousarray(np.transpose(cameras[0], (4, 0, 3, 1, 2)))  # (n,R,V,3,4)
     return (np.ascontiguousarray(np.transpose(invariants, (2, 0, 1))), real.sum(axis=0),
-            result["degenerate"] | ~usable, cameras)
+            result["degenerate"] | ~usable, np.ascontiguousarray(residual.T),
+            np.ascontiguousarray(np.transpose(point, (2, 0, 1))),
+            cameras if return_cameras else None)
 
 
 def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
@@ -333,8 +488,8 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
     bounds = np.linspace(0, len(array), -(-len(array) // _CHUNK) + 1).round().astype(int)
     parts = [_solve_chunk(array[start:stop], method, return_cameras)
              for start, stop in zip(bounds[:-1], bounds[1:])] or [
-        (np.empty((0, 3, 3)), np.empty(0, int), np.empty(0, bool),
-         np.empty((0, 3, 3, 3, 4)) if return_cameras else None)]
-    invariants, counts, degenerate, cameras = (
+        (np.empty((0, 3, 3)), np.empty(0, int), np.empty(0, bool), np.empty((0, 3)),
+         np.empty((0, 3, 4)), np.empty((0, 3, 3, 3, 4)) if return_cameras else None)]
+    invariants, counts, degenerate, residuals, points, cameras = (
         np.concatenate(x) if x[0] is not None else None for x in zip(*parts))
-    return BatchSolutions(invariants, counts, degenerate, cameras)
+    return BatchSolutions(invariants, counts, degenerate, residuals, points, cameras)

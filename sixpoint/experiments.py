@@ -204,6 +204,8 @@ def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataF
 def closest_in_batch(result, truth):
     """Closest real invariants (N, 3) and counts (N,) from a :class:`BatchSolutions`.
 
+    ``truth`` is one reference (3,) for every problem or one per problem (N, 3).
+
     Examples
     --------
     >>> from sixpoint import solve_three_views_batch
@@ -212,7 +214,9 @@ def closest_in_batch(result, truth):
     >>> np.round(invariants, 6).tolist(), counts.tolist()
     ([[0.526421, 1.880619, 0.745763]], [3])
     """
-    distance = np.linalg.norm(result.invariants - np.asarray(truth), axis=-1)   # (N, 3)
+    truth = np.asarray(truth, dtype=float)
+    truth = truth[:, None] if truth.ndim == 2 else truth
+    distance = np.linalg.norm(result.invariants - truth, axis=-1)               # (N, 3)
     distance = np.where(np.isnan(distance), np.inf, distance)
     best = np.argmin(distance, axis=-1)
     closest = result.invariants[np.arange(len(best)), best]

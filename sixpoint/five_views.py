@@ -17,7 +17,8 @@ import numpy as np
 from ._small import largest_entry
 from ._validation import as_point_stack
 from .invariants import point_from_relative_invariants
-from .batch import cameras_from_points, canonical_views, kernel_layout
+from .batch import (cameras_from_points, canonical_views, invariants_of_points, kernel_layout,
+                    reprojection_residuals)
 from .polish import polish_points
 from .routes.p5_pencil import QUADRICS, complement_of_ones
 from .solve import Solution, canonical_points, view_invariants
@@ -61,7 +62,9 @@ def solve_five_views(views) -> Solution:
     Returns
     -------
     solution : Solution
-        The unique solution; ``cameras`` has shape (V, 3, 4).
+        The unique solution; ``cameras`` has shape (V, 3, 4).  With more than the minimal
+        data its ``residual`` (the largest reprojection error of the six points) measures the
+        fit, not rounding: noisy views are not reprojected exactly.
 
     Raises
     ------
@@ -92,8 +95,11 @@ def solve_five_views(views) -> Solution:
     point = point_from_relative_invariants(linear_relative_invariants(invariants)).real
     point = polish_points(point[:, None], invariants.T)[:, 0]
     point = point * np.sign(largest_entry(point))
-    p5, p6, inverse, _ = canonical_views(kernel_layout(stack[None])[..., 0])
-    cameras = np.transpose(cameras_from_points(point[:, None], p5, p6, inverse)[:, :, 0],
-                           (2, 0, 1))                                       # (V, 3, 4)
-    return Solution(point[:3] / point[3], point, cameras, canonical_points(point), True,
-                    "linear")
+    layout = kernel_layout(stack[None])[..., 0]                             # (6, 3, V)
+    p5, p6, inverse, _ = canonical_views(layout)
+    cameras = cameras_from_points(point[:, None], p5, p6, inverse)          # (3, 4, 1, V)
+    residual = reprojection_residuals(point[:, None], p5, p6, inverse,
+                                      layout[:, :2] / layout[:, 2:])
+    return Solution(invariants_of_points(point), point,
+                    np.transpose(cameras[:, :, 0], (2, 0, 1)), canonical_points(point), True,
+                    "linear", float(residual[0]))

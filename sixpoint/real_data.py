@@ -98,16 +98,14 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
     views_batch = np.stack([sequence.tracks(views, reference + [p]) for p in others])
     known = np.array([space_invariants(sequence.points[reference + [p]]) for p in others])
     result = solve_three_views_batch(views_batch)
+    closest_all, counts = closest_in_batch(result, known)
     records = []
     for n, p in enumerate(others):
-        closest, count = closest_in_batch(
-            type(result)(result.invariants[n:n + 1], result.counts[n:n + 1],
-                         result.degenerate[n:n + 1]), known[n])
-        closest = closest[0]
+        closest, count = closest_all[n], counts[n]
         records.append({"sixth": int(p), "alpha": known[n, 0], "beta": known[n, 1],
                         "gamma": known[n, 2], "computed_alpha": closest[0],
                         "computed_beta": closest[1], "computed_gamma": closest[2],
-                        "unique": bool(count[0] == 1), "n_real": int(count[0]),
+                        "unique": bool(count == 1), "n_real": int(count),
                         "rel_error": float(np.linalg.norm(closest - known[n])
                                            / np.linalg.norm(known[n]))})
     table = pd.DataFrame.from_records(records)

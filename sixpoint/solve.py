@@ -8,8 +8,8 @@ import numpy as np
 
 from ._small import largest_entry
 from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
-from .batch import (DEFAULT_METHOD, REAL_TOLERANCE, ROUTES, cameras_from_points,
-                    kernel_layout, solve_kernel)
+from .batch import (DEFAULT_METHOD, REAL_TOLERANCE, RESIDUAL_TOLERANCE, ROUTES,
+                    cameras_from_points, invariants_of_points, kernel_layout, solve_kernel)
 from .invariants import _normalized, canonical_view, invariants_from_coordinates
 
 __all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
@@ -26,7 +26,9 @@ class Solution:
     Attributes
     ----------
     invariants : ndarray, shape (3,)
-        ``(alpha, beta, gamma) = (X/T, Y/T, Z/T)`` of point 6 in the frame of points 1-5.
+        ``(alpha, beta, gamma) = (X/T, Y/T, Z/T)`` of point 6 in the frame of points 1-5;
+        +-inf (the sign of X, Y, Z) when point 6 is at infinity in that frame (``T = 0``: in
+        the plane of points 1, 2, 3).
     point : ndarray, shape (4,)
         Homogeneous ``(X, Y, Z, T)``, unit norm.
     cameras : ndarray, shape (3, 3, 4)
@@ -39,6 +41,11 @@ class Solution:
         then complex.
     method : str
         The route that found it.
+    residual : float
+        Its certificate: the largest distance (in the input's units, px for pixels) between an
+        input point and its reprojection through ``cameras``.  A returned solution's residual
+        is at most :data:`sixpoint.batch.RESIDUAL_TOLERANCE` times the largest absolute input
+        coordinate.
     """
 
     invariants: np.ndarray
@@ -47,6 +54,7 @@ class Solution:
     points: np.ndarray
     is_real: bool
     method: str
+    residual: float
 
 
 def canonical_points(point) -> np.ndarray:
@@ -116,7 +124,9 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     -------
     solutions : list of Solution
         One per real solution (never more than three), sorted by ``alpha``; complex ones
-        after them when requested.
+        after them when requested.  Only roots whose cameras reproject the six points (see
+        ``Solution.residual``) are solutions; a root at one of points 1-5 is none, and a
+        repeated root is returned once.
 
     Raises
     ------
@@ -126,7 +136,8 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
         Non-numeric input.
     DegenerateConfigurationError
         Coincident points, three collinear points among an image's points 1-4, a point at
-        infinity, or views whose relations (3) are dependent.
+        infinity, views whose relations (3) are dependent, or no real root that reprojects the
+        six points (e.g. four of points 1-5 coplanar in space).
 
     References
     ----------
@@ -155,25 +166,29 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
         # the detailed checks name the view and the points; they run only when needed
         _, _, _, invariants = view_invariants(stack)
         _check_independent(invariants, "views")
+        real = result["is_real"][:, 0] & result["finite"][:, 0]
+        if np.any(real):
+            raise DegenerateConfigurationError(
+                "`views`: no root of the cubic is a solution: the smallest reprojection "
+                f"residual is {np.min(result['residual'][real, 0]):.2e}, the tolerance "
+                f"{RESIDUAL_TOLERANCE * result['scale'][0]:.2e} (a degenerate configuration, "
+                "e.g. four of points 1-5 coplanar in space)")
         raise DegenerateConfigurationError("`views`: the cubic of the problem is degenerate")
-    points, real = result["points"][..., 0].T, result["is_real"][:, 0]      # (3, 4), (3,)
-    keep = [r for r in range(3) if real[r] or include_complex]
-    chosen = np.array([points[r].real if real[r] else points[r] for r in keep]).reshape(-1, 4)
-    if chosen.size:
-        cameras = cameras_from_points(chosen.T[..., None], result["p5"], result["p6"],
-                                      result["inverse"])[..., 0]
-        cameras = np.transpose(cameras, (2, 3, 0, 1))                       # (R, V, 3, 4)
+    keep = [r for r in range(3) if result["accepted"][r, 0]
+            and (result["is_real"][r, 0] or include_complex)]
     solutions = []
-    for n, r in enumerate(keep):
-        is_real = bool(real[r])
-        point = chosen[n]
-        camera = cameras[n]
+    for r in keep:
+        is_real = bool(result["is_real"][r, 0])
+        point = result["points"][:, r, 0]
+        camera = np.transpose(cameras_from_points(
+            result["points"][:, r:r + 1], result["p5"], result["p6"], result["inverse"]
+        )[:, :, 0, :, 0], (2, 0, 1))                                            # (V, 3, 4)
         if is_real:
+            point, camera = point.real, camera.real
             sign = np.sign(largest_entry(point))
             point, camera = point * sign, camera * sign
-        with np.errstate(divide="ignore", invalid="ignore"):
-            invariants_of_root = point[:3] / point[3]
-        solutions.append(Solution(invariants_of_root, point, camera, canonical_points(point),
-                                  is_real, method))
+        solutions.append(Solution(invariants_of_points(point), point, camera,
+                                  canonical_points(point), is_real, method,
+                                  float(result["residual"][r, 0])))
     solutions.sort(key=lambda s: (not s.is_real, float(np.real(s.invariants[0]))))
     return solutions
