@@ -16,10 +16,14 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["DegenerateConfigurationError", "as_points", "as_point_stack", "RELATIVE_TOLERANCE"]
+__all__ = ["DegenerateConfigurationError", "as_points", "as_point_stack", "RELATIVE_TOLERANCE",
+           "MAX_COORDINATE"]
 
 #: Relative size under which a determinant or a homogeneous coordinate counts as zero.
 RELATIVE_TOLERANCE = 1e-10
+#: The largest magnitude of a point coordinate accepted: products of a few coordinates (the
+#: determinants, the cameras' norms) stay within the float range.
+MAX_COORDINATE = 1e100
 
 
 class DegenerateConfigurationError(ValueError):
@@ -69,6 +73,10 @@ def as_points(value, name: str, dims: tuple[int, int], count: int | None = None,
         raise ValueError(f"`{name}` must hold exactly {count} points, got {n}")
     if min_count is not None and n < min_count:
         raise ValueError(f"`{name}` must hold at least {min_count} points, got {n}")
+    largest = np.max(np.abs(array)) if array.size else 0.0
+    if largest > MAX_COORDINATE:
+        raise ValueError(f"`{name}` has a coordinate of magnitude {largest:.3g}, beyond the "
+                         f"supported {MAX_COORDINATE:g}: rescale the points")
     if array.shape[1] == euclid:
         array = np.hstack([array, np.ones((n, 1))])
     scale = np.max(np.abs(array), axis=1)

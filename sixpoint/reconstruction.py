@@ -18,7 +18,8 @@ __all__ = ["reconstruct", "reprojection_errors", "check_cameras"]
 
 
 def check_cameras(cameras, name: str = "cameras", views: int | None = None) -> np.ndarray:
-    """Validate a (V, 3, 4) stack of finite rank-3 cameras.
+    """Validate a (V, 3, 4) stack of finite rank-3 cameras; returns them each scaled to largest
+    entry 1 (a projective camera's scale is free), so that no product over- or underflows.
 
     Examples
     --------
@@ -32,6 +33,10 @@ def check_cameras(cameras, name: str = "cameras", views: int | None = None) -> n
         raise ValueError(f"`{name}` must have shape (V, 3, 4), got {array.shape}")
     if views is not None and array.shape[0] < views:
         raise ValueError(f"`{name}` must hold at least {views} cameras, got {array.shape[0]}")
+    largest = np.max(np.abs(array), axis=(1, 2), keepdims=True) if array.size else 1.0
+    if np.any(largest == 0):
+        raise ValueError(f"`{name}[{int(np.flatnonzero(largest == 0)[0])}]` is all zero")
+    array = array / largest
     for j, camera in enumerate(array):
         singular = np.linalg.svd(camera, compute_uv=False)
         if singular[-1] <= 1e-12 * singular[0]:
@@ -57,7 +62,8 @@ def reconstruct(cameras, tracks) -> np.ndarray:
     Raises
     ------
     ValueError
-        Shapes that disagree, fewer than 2 views, a rank-deficient camera, NaN or infinity.
+        Shapes that disagree, fewer than 2 views, a rank-deficient or all-zero camera, NaN or
+        infinity, a point at infinity in ``tracks``.
     TypeError
         Non-numeric input.
 
@@ -79,7 +85,7 @@ def reconstruct(cameras, tracks) -> np.ndarray:
     ...
     ValueError: `cameras` must hold at least 2 cameras, got 1
     """
-    cams = check_cameras(cameras, views=2)
+    cams = check_cameras(cameras, views=2)                  # each scaled to largest entry 1
     stack = as_point_stack(tracks, "tracks", (2, 3), min_count=1, views=len(cams))
     rows = []
     for camera, view in zip(cams, stack):
@@ -93,7 +99,11 @@ def reconstruct(cameras, tracks) -> np.ndarray:
         rows.append(x[:, 1:] * camera[2] - camera[1])
     system = np.stack(rows, axis=1)                      # (n, 2V, 4)
     system /= np.linalg.norm(system, axis=2, keepdims=True)
-    _, _, vt = np.linalg.svd(system)
+    try:
+        _, _, vt = np.linalg.svd(system)
+    except np.linalg.LinAlgError:                        # not expected after the scaling
+        raise ValueError("`tracks`: the triangulation's least-squares problem could not be "
+                         "solved (SVD did not converge)") from None
     points = vt[:, -1, :]
     return points * np.sign(points[:, -1:] + (points[:, -1:] == 0))
 

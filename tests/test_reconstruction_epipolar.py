@@ -95,3 +95,28 @@ class TestFundamentalMatrix:
     def test_skew(self):
         v, w = np.array([1.0, 2, 3]), np.array([-2.0, 0.5, 4])
         np.testing.assert_allclose(skew(v) @ w, np.cross(v, w))
+
+
+@pytest.mark.parametrize("scale", [1e154, 1e-200, 1e300, 1e-300])
+def test_reconstruct_is_independent_of_the_cameras_scale(scale):
+    """Cameras scaled by 1e154 gave points with 192 px error and an overflow warning, by 1e-200
+    a LinAlgError; the cameras are scaled to largest entry 1 first (warnings are errors here)."""
+    from sixpoint.simulation import project
+    problem = random_problem(rng=1, n_points=10)
+    X = reconstruct(problem.cameras * scale, problem.views)
+    assert np.abs(project(problem.cameras, X) - problem.views).max() < 1e-9
+
+
+def test_reconstruct_refuses_an_all_zero_camera():
+    problem = random_problem(rng=1, n_points=10)
+    cameras = problem.cameras.copy()
+    cameras[1] = 0
+    with pytest.raises(ValueError, match=r"`cameras\[1\]` is all zero"):
+        reconstruct(cameras, problem.views)
+
+
+def test_coordinates_beyond_the_float_range_of_products_are_refused():
+    from sixpoint import solve_three_views
+    problem = random_problem(rng=1)
+    with pytest.raises(ValueError, match=r"`views\[0\]` has a coordinate of magnitude .* beyond"):
+        solve_three_views(problem.views * 1e300)
