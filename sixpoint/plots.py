@@ -11,7 +11,8 @@ import numpy as np  # noqa: E402
 from .experiments import ground_truth, paper_points  # noqa: E402
 from .rig import load_rig_parameters, rig_centres  # noqa: E402
 
-__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance"]
+__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
+           "plot_noise_readings"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -181,4 +182,43 @@ def plot_two_view(comparison):
     ax.set_xlabel("uniform noise +-k (px)")
     ax.set_ylabel("median relative error")
     ax.legend(fontsize=7)
+    return figure
+
+
+def plot_noise_readings(table):
+    """Each noise reading's smallest compatibility p-value and magnitude ratio, per rig.
+
+    ``table``: :func:`sixpoint.noise_readings.compatibility_table`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"reading": ["a", "a"], "rig": ["r", "s"], "geomean_ratio": [2.0, 3.0],
+    ...                   "p_linearity": [0.1, 0.0], "p_table_one_spread": [0.5, 0.2],
+    ...                   "p_table_one_offset": [0.2, 0.1], "p_table_two": [0.3, 0.0]})
+    >>> [ax.get_xlabel() for ax in plot_noise_readings(t).axes]
+    ['smallest p-value of the four fingerprints', 'median |d| / |d printed| (geometric mean)']
+    """
+    columns = ["p_linearity", "p_table_one_spread", "p_table_one_offset", "p_table_two"]
+    readings = list(dict.fromkeys(table["reading"]))
+    rigs = list(dict.fromkeys(table["rig"]))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(10, 0.35 * len(readings) + 1.5),
+                                         sharey=True)
+    height = 0.8 / len(rigs)
+    y = np.arange(len(readings))
+    for r, rig in enumerate(rigs):
+        rows = table[table["rig"] == rig].set_index("reading").loc[readings]
+        offset = y + (r - (len(rigs) - 1) / 2) * height
+        left.barh(offset, rows[columns].min(axis=1), height, label=rig)
+        right.barh(offset, rows["geomean_ratio"], height, label=rig)
+    left.set_yticks(y, readings)
+    left.invert_yaxis()
+    left.set_xlabel("smallest p-value of the four fingerprints")
+    right.set_xlabel("median |d| / |d printed| (geometric mean)")
+    right.set_xscale("log")
+    right.axvline(1.0, color="k", lw=0.8)
+    left.legend(title="rig", loc="lower right")
+    left.set_title("Compatibility of the printed Tables I-V")
+    right.set_title("Magnitude of Tables III-V")
+    figure.tight_layout()
     return figure
