@@ -357,21 +357,22 @@ def most_compatible(table: pd.DataFrame) -> pd.Series:
 
 def noise_tables(reading, views=None, rng=0) -> dict:
     """One realisation of Tables I and III-V under ``reading`` (closest solutions), as frames
-    with the printed tables' columns (Table I: alpha, beta, gamma per triplet; Tables III-V:
-    noise, alpha, d1, beta, d2, gamma, d3, unique).
+    with the printed tables' columns (Table I: alpha, beta, gamma per triplet; Table II: every
+    real solution of its four triplets; Tables III-V: noise, alpha, d1, beta, d2, gamma, d3,
+    unique).
 
     Examples
     --------
     >>> tables = noise_tables("shared_scaled")
     >>> sorted(tables), tables["III"]["noise"].tolist()
-    (['I', 'III', 'IV', 'V'], [0.5, 1.5, 2.5, 3.5, 4.5, 5.5])
+    (['I', 'II', 'III', 'IV', 'V'], [0.5, 1.5, 2.5, 3.5, 4.5, 5.5])
     """
     out = realisations(reading, 1, rng, views)
     truth = ground_truth()
     names = ["alpha", "beta", "gamma"]
     one = pd.DataFrame([out["closest"]["one_two", t, _TABLE_I_LEVEL][0] for t in TABLE_I_TRIPLETS],
                        index=[",".join(map(str, t)) for t in TABLE_I_TRIPLETS], columns=names)
-    tables = {"I": one}
+    tables = {"I": one, "II": _table_two(reading, views, rng)}
     for number, t in zip(("III", "IV", "V"), TABLE_NOISE_TRIPLETS):
         rows = []
         for k in NOISE_LEVELS:
@@ -382,6 +383,19 @@ def noise_tables(reading, views=None, rng=0) -> dict:
                          "unique": bool(out["counts"]["noise", t, k][0] == 1)})
         tables[number] = pd.DataFrame.from_records(rows)
     return tables
+
+
+def _table_two(reading, views, rng) -> pd.DataFrame:
+    """Every real solution of Table II's triplets in the first realisation's +-1.5 draw."""
+    reading = READINGS[reading] if isinstance(reading, str) else reading
+    views = exact_views() if views is None else views
+    unit = reading.unit(np.random.default_rng(rng), 1, len(views))  # the realisation's first draw
+    noisy = reading.perturb(views, unit, _TABLE_I_LEVEL)[0]
+    result = solve_three_views_batch(np.stack([noisy[[v - 1 for v in t]]
+                                               for t in TABLE_II_TRIPLETS]))
+    rows = [(",".join(map(str, t)), *result.invariants[j, r])
+            for j, t in enumerate(TABLE_II_TRIPLETS) for r in range(result.counts[j])]
+    return pd.DataFrame(rows, columns=["triplet", "alpha", "beta", "gamma"])
 
 
 def verdict(table: pd.DataFrame) -> str:
@@ -417,8 +431,9 @@ def verdict(table: pd.DataFrame) -> str:
 
 
 def tables_beside(readings_and_rigs, rigs: dict, rng=0) -> dict:
-    """Tables I and III-V regenerated under each ``(reading, rig)`` pair, beside the printed
-    ones: a dict of frames keyed by table (I, III, IV, V), columns ``(source, value)``.
+    """Tables I-V regenerated under each ``(reading, rig)`` pair, beside the printed ones: a
+    dict of frames keyed by table (I-V); columns ``(source, value)``, Table II's rows
+    ``(source, row)`` (its number of solutions varies).
 
     Examples
     --------
@@ -441,4 +456,6 @@ def tables_beside(readings_and_rigs, rigs: dict, rng=0) -> dict:
         if number != "I":
             parts = {label: frame.set_index("noise") for label, frame in parts.items()}
         frames[number] = pd.concat(parts, axis=1)
-    return frames
+    frames["II"] = pd.concat({"paper": load_paper_table(2)} | {
+        label: tables["II"] for label, tables in made.items()}, names=["source", "row"])
+    return dict(sorted(frames.items(), key=lambda item: ["I", "II", "III", "IV", "V"].index(item[0])))
