@@ -36,13 +36,14 @@ reproduce: $(STAMP)
 execute/%.ipynb: $(STAMP)
 	cd $(dir $*) && $(CURDIR)/$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
 	  --ExecutePreprocessor.timeout=600 --ExecutePreprocessor.record_timing=False $(notdir $*).ipynb
-	$(PY) -c "from sixpoint.report import tidy_notebook; tidy_notebook('$*.ipynb')"
+	$(PY) -c "from sixpoint.study.report import tidy_notebook; tidy_notebook('$*.ipynb')"
 
 ifeq ($(SIXPOINT_VGG_DATA),)
 NBVAL_SKIP := $(foreach nb,$(REAL_DATA_NOTEBOOKS),--ignore=$(nb))
 endif
 
 test: $(STAMP)
+	$(VENV)/bin/ruff check sixpoint tests
 	$(PY) -m pytest sixpoint tests README.md
 	$(MAKE) test-notebooks
 
@@ -52,9 +53,9 @@ test-notebooks: $(STAMP)
 	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
 
 benchmark: $(STAMP)
-	$(PY) benchmarks/accuracy.py
-	$(PY) benchmarks/speed.py
-	$(PY) benchmarks/profile_kernel.py
+	$(PY) -m sixpoint.benchmarks.accuracy
+	$(PY) -m sixpoint.benchmarks.speed
+	$(PY) -m sixpoint.benchmarks.profile_kernel
 
 clean:
 	rm -rf $(VENV)

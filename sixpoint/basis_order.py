@@ -12,7 +12,6 @@ from __future__ import annotations
 import numpy as np
 
 from .batch import solve_three_views_batch
-from .experiments import closest_in_batch
 from .invariants import space_invariants
 
 __all__ = ["candidate_orders", "predicted_relative_sd", "best_basis_order"]
@@ -63,7 +62,7 @@ def predicted_relative_sd(views, orders, references, step=1e-5) -> np.ndarray:
     batch = base[:, :, orders].transpose(2, 0, 1, 3, 4).reshape(-1, 3, 6, 2)  # (O * 72, ...)
     result = solve_three_views_batch(batch)
     references = np.repeat(np.asarray(references, dtype=float), 72, axis=0)
-    inv = closest_in_batch(result, references)[0].reshape(len(orders), 36, 2, 3)
+    inv = result.closest(references).reshape(len(orders), 36, 2, 3)
     jacobian = (inv[:, :, 0] - inv[:, :, 1]) / (2 * step)              # (O, 36, 3)
     sd = np.sqrt(np.sum(jacobian ** 2, axis=1) / 3)                    # variance 1/3 per coord
     return np.linalg.norm(sd, axis=1) / np.linalg.norm(np.asarray(references[::72]), axis=1)

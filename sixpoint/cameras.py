@@ -30,7 +30,7 @@ def camera_scale(point, p5, p6):
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0)
     >>> _, p5, p6, _ = view_invariants(problem.views)
@@ -52,7 +52,7 @@ def paper_camera_scales(invariants, p5, p6):
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)

@@ -1,4 +1,4 @@
-"""Command line: ``python -m sixpoint solve FILE`` and ``python -m sixpoint reproduce``.
+"""Command line: ``python -m sixpoint solve FILE`` (the study adds ``reproduce``).
 
 Input files for ``solve`` hold three views of six points:
 
@@ -26,7 +26,9 @@ import sys
 
 import numpy as np
 
-__all__ = ["MAX_INPUT_BYTES", "InputError", "read_views", "main"]
+from .routes import DEFAULT_METHOD, ROUTES
+
+__all__ = ["MAX_INPUT_BYTES", "FORMATS", "InputError", "read_views", "build_parser", "main"]
 
 
 #: The largest input file read, in bytes (a valid file is a few hundred bytes); checked before
@@ -190,9 +192,11 @@ def read_views(path) -> np.ndarray:
 
     Examples
     --------
-    >>> import pathlib
-    >>> views = read_views(pathlib.Path(__file__).parents[1] / "data/examples/paper_points_views123.csv")
-    >>> views.shape
+    >>> import pathlib, tempfile
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "views.csv"
+    >>> rows = [f"{v},{p},{100 * p + v},{50 * p * p - v}" for v in (1, 2, 3) for p in range(1, 7)]
+    >>> _ = path.write_text("\\n".join(["view,point,x,y"] + rows))
+    >>> read_views(path).shape
     (3, 6, 2)
     """
     path = pathlib.Path(path) if str(path) != "-" else "-"
@@ -241,35 +245,45 @@ def _solve(args) -> int:
     return 0
 
 
-def _reproduce(args) -> int:
-    from .reproduce import TABLES, reproduce
-    names = list(TABLES) if args.table == "all" else [args.table]
-    reproduce(names, progress=not args.quiet)
-    return 0
+def build_parser(extensions=()) -> argparse.ArgumentParser:
+    """The ``python -m sixpoint`` parser: ``solve``, and each of ``extensions`` -- callables
+    that add a subcommand to the subparsers (the study adds ``reproduce``).
 
-
-def build_parser() -> argparse.ArgumentParser:
-    from .reproduce import TABLES
+    Examples
+    --------
+    >>> build_parser().parse_args(["solve", "f.json", "--method", "cubic"]).method
+    'cubic'
+    """
     parser = argparse.ArgumentParser(
         prog="python -m sixpoint",
         description="Invariants of six points from three uncalibrated views (Quan 1995).")
     commands = parser.add_subparsers(dest="command", required=True)
-    solve = commands.add_parser("solve", help="solve a six-point three-view problem from a file")
-    solve.add_argument("file", help="JSON or CSV file, or - for standard input (see README)")
+    solve = commands.add_parser(
+        "solve", help="solve a six-point three-view problem from a file",
+        formatter_class=argparse.RawDescriptionHelpFormatter, description=FORMATS)
+    solve.add_argument("file", help="JSON or CSV file, or - for standard input")
     solve.add_argument("--cameras", action="store_true", help="also print the camera matrices")
     solve.add_argument("--json", action="store_true", help="machine-readable output")
-    solve.add_argument("--method", choices=("p5", "cubic"), default="p5",
-                       help="solver route (default p5)")
+    solve.add_argument("--method", choices=sorted(ROUTES), default=DEFAULT_METHOD,
+                       help=f"solver route (default {DEFAULT_METHOD})")
     solve.set_defaults(run=_solve)
-    reproduce = commands.add_parser("reproduce", help="regenerate tables and figures in figures/")
-    reproduce.add_argument("--table", choices=["all", *TABLES], default="all")
-    reproduce.add_argument("--quiet", action="store_true", help="no progress output")
-    reproduce.set_defaults(run=_reproduce)
+    for extend in extensions:
+        extend(commands)
     return parser
 
 
-def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+#: The input formats, as ``solve --help`` states them.
+FORMATS = """input formats:
+  JSON  {"views": [view1, view2, view3]}, each view six [x, y] pixels (or [x, y, w]);
+        numbers finite, keys not repeated.
+  CSV   header view,point,x,y, then 18 rows (views 1-3, points 1-6, any order);
+        a UTF-8 byte-order mark, trailing empty columns and # comment lines are fine.
+files are UTF-8 text of at most 1 MiB; a bad file prints one line and exits with code 2."""
+
+
+def main(argv=None, extensions=()) -> int:
+    """Run the command line; returns the exit code (2 for a bad input file)."""
+    args = build_parser(extensions).parse_args(argv)
     try:
         return args.run(args)
     except InputError as exc:

@@ -17,11 +17,12 @@ import numpy as np
 from ._small import largest_entry
 from ._validation import as_point_stack
 from .invariants import point_from_relative_invariants
-from .batch import (cameras_from_points, canonical_views, invariants_of_points, kernel_layout,
+from .kernel import (cameras_from_points, canonical_views, invariants_of_points, kernel_layout,
                     reprojection_residuals)
 from .polish import polish_points
 from .routes.p5_pencil import QUADRICS, complement_of_ones
-from .solve import Solution, canonical_points, view_invariants
+from .invariants import view_invariants
+from .solve import Solution, canonical_points
 
 __all__ = ["linear_relative_invariants", "solve_five_views"]
 
@@ -33,7 +34,7 @@ def linear_relative_invariants(invariants) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint import space_invariants
     >>> problem = random_problem(rng=2, n_views=4)

@@ -19,6 +19,7 @@ from ._validation import (
     RELATIVE_TOLERANCE,
     DegenerateConfigurationError,
     _as_real_array,
+    as_point_stack,
     as_points,
     check_distinct,
     check_finite_points,
@@ -37,6 +38,7 @@ __all__ = [
     "invariants_from_coordinates",
     "space_relative_invariants",
     "relation_residual",
+    "view_invariants",
 ]
 
 
@@ -60,7 +62,7 @@ def space_canonical_point(X) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.experiments import paper_points
+    >>> from sixpoint.study.experiments import paper_points
     >>> P = space_canonical_point(paper_points())
     >>> [round(float(v), 6) for v in P[:3] / P[3]]
     [0.526421, 1.880619, 0.745763]
@@ -391,3 +393,23 @@ def point_from_relative_invariants(relative) -> np.ndarray:
                               for k in range(4)])
     point /= norm_first(point)
     return point
+
+
+def view_invariants(views, name: str = "views"):
+    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6) of
+    views (V, 6, 2) pixels or (V, 6, 3) homogeneous; errors name the view and the points.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> collineations, p5, p6, invariants = view_invariants(random_problem(rng=0).views)
+    >>> collineations.shape, invariants.shape
+    ((3, 3, 3), (3, 6))
+    """
+    views = as_point_stack(views, name, (2, 3), count=6)
+    canon = [canonical_view(view, f"{name}[{j}]") for j, view in enumerate(views)]
+    collineations = np.array([c[0] for c in canon])
+    p5 = np.array([c[1] for c in canon])
+    p6 = np.array([c[2] for c in canon])
+    invariants = _normalized(invariants_from_coordinates(p5.T, p6.T)).T
+    return collineations, p5, p6, invariants

@@ -20,7 +20,7 @@ def equation_residuals(points, invariants) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)
@@ -51,7 +51,7 @@ def polish_points(points: np.ndarray, invariants: np.ndarray, iterations: int = 
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.invariants import space_canonical_point
     >>> problem = random_problem(rng=0)

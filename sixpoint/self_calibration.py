@@ -25,8 +25,8 @@ import numpy as np
 
 from ._validation import DegenerateConfigurationError
 
-__all__ = ["CRITICAL_TOLERANCE", "SelfCalibration", "self_calibrate", "reference_calibration", "metric_points",
-           "noise_study"]
+__all__ = ["CRITICAL_TOLERANCE", "SelfCalibration", "self_calibrate", "reference_calibration",
+           "metric_points"]
 
 _PAIRS = [(i, j) for i in range(4) for j in range(i, 4)]
 #: Singular values of the linear system below this, relative to the largest, count as zero.
@@ -146,46 +146,6 @@ def reference_calibration(camera) -> np.ndarray:
     signs = np.diag(np.sign(np.diag(K)))
     K = K @ signs
     return K / K[2, 2]
-
-
-def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
-    """Median relative focal-length error of :func:`self_calibrate` on random generic problems
-    (six points, three cameras, focal 800 px, principal point known), against uniform noise;
-    the solution closest to the truth is used.
-
-    Examples
-    --------
-    >>> noise_study(levels=(0.0,), problems=3).loc[0, "within_5pct"]
-    np.float64(1.0)
-    """
-    import pandas as pd
-
-    from .invariants import space_invariants
-    from .simulation import random_problem
-    from .solve import solve_three_views
-    generator = np.random.default_rng(rng)
-    records = []
-    for noise in levels:
-        errors = []
-        for _ in range(problems):
-            problem = random_problem(rng=generator)
-            views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
-            truth = np.array(space_invariants(problem.points))
-            try:
-                solution = min(solve_three_views(views),
-                               key=lambda s: np.linalg.norm(s.invariants - truth))
-            except ValueError:
-                continue
-            try:
-                focal = self_calibrate(solution.cameras, (256, 256))["focal"]
-            except DegenerateConfigurationError:
-                focal = np.inf                       # counted as a failure
-            errors.append(abs(focal - 800) / 800)
-        errors = np.array(errors)
-        records.append({"noise": noise, "median_rel_focal_error": float(np.median(errors)),
-                        "within_5pct": float(np.mean(errors < 0.05)),
-                        "failed": float(np.mean(~np.isfinite(errors)))})
-    return pd.DataFrame.from_records(records)
 
 
 def metric_points(points, rectification) -> np.ndarray:

@@ -8,15 +8,13 @@ import numpy as np
 
 from ._small import largest_entry
 from ._validation import RELATIVE_TOLERANCE, DegenerateConfigurationError, as_point_stack
-from .batch import (DEFAULT_METHOD, REAL_TOLERANCE, RESIDUAL_TOLERANCE, ROUTES,
-                    cameras_from_points, invariants_of_points, kernel_layout, solve_kernel)
-from .invariants import _normalized, canonical_view, invariants_from_coordinates
+from .kernel import (REAL_TOLERANCE, RESIDUAL_TOLERANCE, cameras_from_points, invariants_of_points,
+                     kernel_layout, solve_kernel)
+from .routes import DEFAULT_METHOD, get_route
+from .invariants import view_invariants
 
-__all__ = ["Solution", "METHODS", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
+__all__ = ["Solution", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
            "view_invariants", "canonical_points"]
-
-#: The solver routes, by name (see :mod:`sixpoint.batch`).
-METHODS = ROUTES
 
 
 @dataclass(frozen=True)
@@ -44,7 +42,7 @@ class Solution:
     residual : float
         Its certificate: the largest distance (in the input's units, px for pixels) between an
         input point and its reprojection through ``cameras``.  A returned solution's residual
-        is at most :data:`sixpoint.batch.RESIDUAL_TOLERANCE` times the largest absolute input
+        is at most :data:`sixpoint.kernel.RESIDUAL_TOLERANCE` times the largest absolute input
         coordinate.
     """
 
@@ -70,26 +68,6 @@ def canonical_points(point) -> np.ndarray:
     return np.vstack([basis, point[None]])
 
 
-def view_invariants(views, name: str = "views"):
-    """Collineations (V, 3, 3), canonical ``p5``, ``p6`` (V, 3) and invariants (V, 6) of
-    views (V, 6, 2) pixels or (V, 6, 3) homogeneous; errors name the view and the points.
-
-    Examples
-    --------
-    >>> from sixpoint.simulation import random_problem
-    >>> collineations, p5, p6, invariants = view_invariants(random_problem(rng=0).views)
-    >>> collineations.shape, invariants.shape
-    ((3, 3, 3), (3, 6))
-    """
-    views = as_point_stack(views, name, (2, 3), count=6)
-    canon = [canonical_view(view, f"{name}[{j}]") for j, view in enumerate(views)]
-    collineations = np.array([c[0] for c in canon])
-    p5 = np.array([c[1] for c in canon])
-    p6 = np.array([c[2] for c in canon])
-    invariants = _normalized(invariants_from_coordinates(p5.T, p6.T)).T
-    return collineations, p5, p6, invariants
-
-
 def _check_independent(invariants: np.ndarray, name: str) -> None:
     singular = np.linalg.svd(invariants, compute_uv=False)
     if singular[-1] < RELATIVE_TOLERANCE * singular[0]:
@@ -107,7 +85,7 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     Each view's points 1-4 go to the canonical basis of P^2 (plane collineation), giving the
     relative invariants of relation (3); the three relations are solved for ``X : Y : Z : T``
     of point 6 in the frame of points 1-5 (at most three solutions), the paper's route polishes
-    each root by Newton steps on (4)-(6) (:data:`sixpoint.batch.POLISH_STEPS`), and the cameras
+    each root by Newton steps on (4)-(6) (as the route says, :data:`sixpoint.routes.ROUTES`), and the cameras
     follow by Sec. V-A.
 
     Parameters
@@ -158,8 +136,7 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     ...
     ValueError: `views` must hold exactly 3 views, got 2
     """
-    if method not in METHODS:
-        raise ValueError(f"`method` must be one of {sorted(METHODS)}, got {method!r}")
+    get_route(method)
     stack = as_point_stack(views, "views", (2, 3), count=6, views=3)
     result = solve_kernel(kernel_layout(stack[None]), method)
     if result["degenerate"][0]:

@@ -1,34 +1,23 @@
-"""The two-view comparison: invariants from Sturm's seven-point fundamental matrix.
+"""Invariants from two views: Sturm's seven-point fundamental matrix.
 
 The paper claims its three-view parametrisation is numerically better than Sturm's two-view
 method.  The two-view route here: the seven-point F (up to three), canonical cameras
 ``P1 = [I | 0]``, ``P2 = [[e']_x F | e']``, triangulation of the six points, and the space
 collineation.  F comes from :func:`seven_point_fundamental` (numpy: the null space of the 7 x 9
-system and the cubic ``det(a F1 + (1 - a) F2) = 0``) or from OpenCV's
-``findFundamentalMat(..., cv2.FM_7POINT)``, the independent implementation.
+system and the cubic ``det(a F1 + (1 - a) F2) = 0``); the study compares it with OpenCV's
+``findFundamentalMat(..., cv2.FM_7POINT)`` (:mod:`sixpoint.study.two_view_study`).
 """
 
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
-from scipy.stats import binomtest
 
-from ._validation import DegenerateConfigurationError
 from .collineations import normalizing_similarity
 from .epipolar import skew
-from .experiments import closest_in_batch, exact_views, ground_truth, paper_points
-from .batch import solve_three_views_batch
 from .invariants import space_invariants
 from .reconstruction import reconstruct
-from .rig import read_rig
-from .simulation import project
 
-__all__ = ["seven_point_fundamental", "opencv_seven_point", "invariants_from_fundamental",
-           "EXTRA_POINT", "two_view_comparison"]
-
-#: The seventh point of the two-view route (cm), inside the six points' volume.
-EXTRA_POINT = np.array([5.0, 9.0, 5.0])
+__all__ = ["seven_point_fundamental", "invariants_from_fundamental"]
 
 
 def seven_point_fundamental(x1, x2) -> list[np.ndarray]:
@@ -61,25 +50,6 @@ def seven_point_fundamental(x1, x2) -> list[np.ndarray]:
     return matrices
 
 
-def opencv_seven_point(x1, x2) -> list[np.ndarray]:
-    """The same through OpenCV's ``findFundamentalMat(..., cv2.FM_7POINT)`` (unit norm).
-
-    Examples
-    --------
-    >>> from sixpoint.simulation import random_problem
-    >>> problem = random_problem(rng=0, n_points=7, n_views=2)
-    >>> len(opencv_seven_point(*problem.views)) == len(seven_point_fundamental(*problem.views))
-    True
-    """
-    import cv2
-    F, _ = cv2.findFundamentalMat(np.asarray(x1, np.float64), np.asarray(x2, np.float64),
-                                  cv2.FM_7POINT)
-    if F is None:
-        return []
-    return [m / np.linalg.norm(m) * np.sign(m.flat[np.argmax(np.abs(m))])
-            for m in F.reshape(-1, 3, 3)]
-
-
 def invariants_from_fundamental(F, x1, x2) -> np.ndarray:
     """``(alpha, beta, gamma)`` of the first six matches, from F and canonical cameras.
 
@@ -99,67 +69,3 @@ def invariants_from_fundamental(F, x1, x2) -> np.ndarray:
     cameras = np.array([np.eye(3, 4), np.c_[skew(epipole) @ F, epipole]])
     points = reconstruct(cameras, np.stack([np.asarray(x1)[:6], np.asarray(x2)[:6]]))
     return np.array(space_invariants(points))
-
-
-def _closest(candidates, truth):
-    if not candidates:
-        return np.full(3, np.nan)
-    return min(candidates, key=lambda v: np.linalg.norm(v - truth))
-
-
-def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rng=0):
-    """Invariants of the paper's six points from two views (seven points) and from three views
-    (six points), over the same rig, noise levels and draws.
-
-    The two views are the triplet's first two; the noise on the six points in those views is
-    the same draw for both routes.  Per level: the median relative error of the closest
-    solution and the share within 10 %, for three views, two views (numpy) and two views
-    (OpenCV); the paired share of draws in which three views beat two views and its two-sided
-    sign-test p-value; and how far apart the numpy and OpenCV routes' closest invariants are
-    (median relative difference, share below 1e-6).
-
-    Examples
-    --------
-    >>> table = two_view_comparison(levels=(0.0,), draws=3)
-    >>> float(table.loc[0, "three_views_median_rel_error"]) < 1e-9
-    True
-    """
-    truth = ground_truth()
-    points7 = np.vstack([paper_points(), EXTRA_POINT])
-    cameras = read_rig()[[v - 1 for v in triplet]]
-    exact7 = project(cameras, points7)
-    generator = np.random.default_rng(rng)
-    records = []
-    for noise in levels:
-        noisy = exact7[None] + generator.uniform(-noise, noise, (draws,) + exact7.shape)
-        three, _ = closest_in_batch(solve_three_views_batch(noisy[:, :, :6]), truth)
-        two_numpy, two_cv, differences = [], [], []
-        for d in range(draws):
-            x1, x2 = noisy[d, 0], noisy[d, 1]
-            ours, theirs = seven_point_fundamental(x1, x2), opencv_seven_point(x1, x2)
-            for Fs, out in ((ours, two_numpy), (theirs, two_cv)):
-                candidates = []
-                for F in Fs:
-                    try:
-                        candidates.append(invariants_from_fundamental(F, x1, x2))
-                    except DegenerateConfigurationError:
-                        pass
-                out.append(_closest(candidates, truth))
-            differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1]) / np.linalg.norm(truth))
-        record = {"noise": noise}
-        errors = {}
-        for name, values in (("three_views", three), ("two_views_numpy", np.array(two_numpy)),
-                             ("two_views_opencv", np.array(two_cv))):
-            relative = np.linalg.norm(values - truth, axis=1) / np.linalg.norm(truth)
-            errors[name] = relative = np.where(np.isnan(relative), np.inf, relative)
-            record[f"{name}_median_rel_error"] = float(np.median(relative))
-            record[f"{name}_within_10pct"] = float(np.mean(relative < 0.1))
-        # paired comparison on the same draws, with a two-sided sign test
-        wins = int(np.sum(errors["three_views"] < errors["two_views_numpy"]))
-        ties = int(np.sum(errors["three_views"] == errors["two_views_numpy"]))
-        record["three_views_win_share"] = wins / (draws - ties)
-        record["sign_test_p"] = float(binomtest(wins, draws - ties).pvalue)
-        record["numpy_opencv_median_difference"] = float(np.nanmedian(differences))
-        record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
-        records.append(record)
-    return pd.DataFrame.from_records(records)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from sixpoint import solve_three_views, solve_three_views_batch
-from sixpoint.batch import ROUTES
+from sixpoint.routes import ROUTES
 from sixpoint.simulation import random_problem
 
 
@@ -101,7 +101,7 @@ def test_chunks_do_not_change_results(monkeypatch):
     import sixpoint.batch as batch
     views = batch_of(range(20), 0.5)
     whole = solve_three_views_batch(views)
-    monkeypatch.setattr(batch, "_CHUNK", 7)
+    monkeypatch.setattr(batch, "CHUNK", 7)
     chunked = solve_three_views_batch(views)
     np.testing.assert_array_equal(whole.counts, chunked.counts)
     np.testing.assert_allclose(whole.invariants, chunked.invariants, equal_nan=True)

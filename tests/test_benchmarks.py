@@ -1,15 +1,11 @@
 """The benchmark scripts run (tiny sizes) and print the tables the README quotes."""
 
-import pathlib
-import sys
-
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "benchmarks"))
+from sixpoint.benchmarks import accuracy, profile_kernel, speed
 
 
 def test_accuracy_prints_both_routes(capsys):
-    import accuracy
     accuracy.main(["--problems", "300"])
     out = capsys.readouterr().out
     assert "| cubic |" in out and "| p5 |" in out and "median conditioning" in out
@@ -17,7 +13,6 @@ def test_accuracy_prints_both_routes(capsys):
 
 def test_speed_prints_peer_scalar_and_batch(capsys):
     pytest.importorskip("cv2")
-    import speed
     speed.main(["--max-n", "1000", "--repeat", "1"])
     out = capsys.readouterr().out
     assert "OpenCV FM_7POINT (peer)" in out and "solve_three_views (scalar)" in out
@@ -25,9 +20,8 @@ def test_speed_prints_peer_scalar_and_batch(capsys):
 
 
 def test_profile_restores_the_kernel(capsys):
-    import profile_kernel
-    import sixpoint.batch as batch
-    before = batch.canonical_views
+    import sixpoint.kernel as kernel
+    before = kernel.canonical_views
     profile_kernel.main(["--problems", "3000", "--repeat", "1"])
     out = capsys.readouterr().out
-    assert "| canonical_views (Appendix) |" in out and batch.canonical_views is before
+    assert "| canonical_views (Appendix) |" in out and kernel.canonical_views is before

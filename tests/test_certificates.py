@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from sixpoint import DegenerateConfigurationError, solve_three_views, solve_three_views_batch
-from sixpoint.batch import (BASE_POINT_TOLERANCE, DUPLICATE_TOLERANCE, RESIDUAL_TOLERANCE,
-                            ROUTES)
+from sixpoint.kernel import BASE_POINT_TOLERANCE, DUPLICATE_TOLERANCE, RESIDUAL_TOLERANCE
+from sixpoint.routes import ROUTES
 from sixpoint.simulation import degenerate_problem, degenerate_scenes, random_problem
 
 BASE_POINTS = np.vstack([np.eye(4), np.full(4, 0.5)])

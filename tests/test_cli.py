@@ -39,7 +39,6 @@ class TestSolve:
         assert code == 0 and out.count("camera 3:") == 3
 
     def test_unique_flag(self, capsys, tmp_path):
-        import numpy as np
         from sixpoint.simulation import random_problem
         views = random_problem(rng=8).views  # seed 8 has a unique real solution
         path = tmp_path / "one.json"
@@ -81,15 +80,34 @@ def test_degenerate_file(capsys, tmp_path):
     assert code == 2 and "degenerate configuration" in err and "collinear" in err
 
 
-def test_reproduce_one_table(capsys, tmp_path, monkeypatch):
-    import sixpoint.report
-    monkeypatch.setattr(sixpoint.report, "FIGURES_DIR", tmp_path)
-    code, _, err = run(capsys, "reproduce", "--table", "III")
-    assert code == 0 and "Table III" in err
+def test_reproduce_one_table(capsys, tmp_path):
+    from sixpoint.study.commands import add_reproduce
+    code = cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
+                    extensions=[add_reproduce])
+    out, _ = capsys.readouterr()
+    assert code == 0
+    assert out.splitlines() == [f"wrote {tmp_path / 'table3_ours.csv'}",
+                                f"wrote {tmp_path / 'table3_ours.md'}"]
     assert (tmp_path / "table3_ours.csv").is_file() and (tmp_path / "table3_ours.md").is_file()
 
 
 def test_reproduce_help_lists_tables(capsys):
+    from sixpoint.study.commands import add_reproduce
     with pytest.raises(SystemExit):
-        cli.main(["reproduce", "--help"])
+        cli.main(["reproduce", "--help"], extensions=[add_reproduce])
     assert "monte-carlo" in capsys.readouterr().out
+
+
+def test_solve_help_states_both_formats(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["solve", "--help"])
+    out = capsys.readouterr().out
+    assert "JSON  {\"views\"" in out and "CSV   header view,point,x,y" in out
+
+
+def test_the_program_has_both_layers_commands():
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-m", "sixpoint", "--help"], capture_output=True,
+                         text=True, check=True).stdout
+    assert "solve" in out and "reproduce" in out

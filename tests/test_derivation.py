@@ -8,7 +8,7 @@ from sixpoint.routes.quan_cubic import (h_coefficients, parasite_coefficients,
                                         resultant_coefficients)
 from sixpoint.invariants import space_canonical_point
 from sixpoint.simulation import random_problem
-from sixpoint.solve import view_invariants
+from sixpoint.invariants import view_invariants
 
 
 def test_generated_module_is_up_to_date():
@@ -27,7 +27,6 @@ def test_cubic_is_deflated_resultant(seed):
     i, _ = invariants_of(seed)
     e1, e2 = resultant_coefficients(i[0], i[1]), resultant_coefficients(i[1], i[2])
     c, d = h_coefficients(e1, e2)
-    A = lambda e: np.array([e[1], e[5]])
     B = lambda e: np.array([e[0], e[2], e[6]])
     C = lambda e: np.array([e[3], e[4]])
     r = np.polysub(np.polymul(B(e1), C(e2)), np.polymul(B(e2), C(e1)))

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from sixpoint import experiments, paper_tables
+from sixpoint.study import experiments, paper_tables
 from sixpoint.error_model import first_order_sd
-from sixpoint.rig import RIG_CAMERAS, format_rig, nine_view_rig, read_rig
+from sixpoint.study.rig import RIG_CAMERAS, format_rig, nine_view_rig
 
 
 class TestRig:

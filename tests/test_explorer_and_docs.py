@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import sixpoint
-from sixpoint.explorer import explore
+from sixpoint.study.explorer import explore
 
 
 class TestExplore:

@@ -4,7 +4,7 @@ import pytest
 from sixpoint import solve_five_views, space_invariants
 from sixpoint.five_views import linear_relative_invariants
 from sixpoint.simulation import random_problem
-from sixpoint.solve import view_invariants
+from sixpoint.invariants import view_invariants
 
 
 @pytest.mark.parametrize("n_views", [5, 9])

@@ -4,7 +4,7 @@ from hypothesis import given, strategies as st
 
 from sixpoint import (DegenerateConfigurationError, image_invariants, plane_collineation,
                       relation_residual, space_collineation, space_invariants)
-from sixpoint.simulation import project, random_problem
+from sixpoint.simulation import random_problem
 
 from conftest import PAPER_POINTS, random_collineation
 

@@ -3,9 +3,9 @@ import json
 import numpy as np
 import pytest
 
-from sixpoint import noise_readings, rig_fit
-from sixpoint.noise_readings import READINGS, noise_covariance, paper_statistics
-from sixpoint.paper_tables import load_paper_table
+from sixpoint.study import noise_readings, rig_fit
+from sixpoint.study.noise_readings import READINGS, noise_covariance, paper_statistics
+from sixpoint.study.paper_tables import load_paper_table
 
 
 def unit(name, draws=2000, seed=0):

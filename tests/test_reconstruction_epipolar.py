@@ -101,7 +101,6 @@ class TestFundamentalMatrix:
 def test_reconstruct_is_independent_of_the_cameras_scale(scale):
     """Cameras scaled by 1e154 gave points with 192 px error and an overflow warning, by 1e-200
     a LinAlgError; the cameras are scaled to largest entry 1 first (warnings are errors here)."""
-    from sixpoint.simulation import project
     problem = random_problem(rng=1, n_points=10)
     X = reconstruct(problem.cameras * scale, problem.views)
     assert np.abs(project(problem.cameras, X) - problem.views).max() < 1e-9

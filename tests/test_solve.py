@@ -7,7 +7,8 @@ from sixpoint import DegenerateConfigurationError, solve_three_views, space_inva
 from sixpoint.cameras import camera_scale, paper_camera_scales
 from sixpoint.invariants import space_canonical_point
 from sixpoint.simulation import random_problem
-from sixpoint.solve import METHODS, view_invariants
+from sixpoint.invariants import view_invariants
+from sixpoint.routes import ROUTES as METHODS
 
 from conftest import same_point
 

@@ -5,8 +5,9 @@ import os
 import numpy as np
 import pytest
 
-from sixpoint import real_data, vgg
-from sixpoint.sequence_study import CUBE_CORNERS, sequence_views, table_six
+from sixpoint import vgg
+from sixpoint.study import real_data
+from sixpoint.study.sequence_study import CUBE_CORNERS, sequence_views, table_six
 from sixpoint.simulation import project, random_problem
 
 HAVE_DATA = bool(os.environ.get(vgg.ENVIRONMENT_VARIABLE)) and os.path.isdir(

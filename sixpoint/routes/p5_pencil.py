@@ -97,7 +97,7 @@ def pencil_cubic(invariants: np.ndarray):
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0)
     >>> _, _, _, i = view_invariants(problem.views)
@@ -127,7 +127,7 @@ def pencil_points(roots: np.ndarray, directions: np.ndarray) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> problem = random_problem(rng=0)
@@ -153,7 +153,7 @@ def route(invariants: np.ndarray):
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> from sixpoint.invariants import space_canonical_point

@@ -105,7 +105,7 @@ def route(invariants: np.ndarray):
 
     Examples
     --------
-    >>> from sixpoint.solve import view_invariants
+    >>> from sixpoint.invariants import view_invariants
     >>> from sixpoint.simulation import random_problem
     >>> from sixpoint.routes.homogeneous_cubic import homogeneous_cubic_roots
     >>> from sixpoint.invariants import space_canonical_point

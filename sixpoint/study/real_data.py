@@ -16,13 +16,13 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from .batch import solve_three_views_batch
-from .collineations import normalizing_similarity, space_collineation
-from .epipolar import fundamental_matrix
+from ..batch import solve_three_views_batch
+from ..collineations import normalizing_similarity, space_collineation
+from ..epipolar import fundamental_matrix
 from .experiments import closest_in_batch
-from .invariants import image_invariants, relation_residual, space_invariants
-from .reconstruction import reconstruct, reprojection_errors
-from .solve import solve_three_views
+from ..invariants import image_invariants, relation_residual, space_invariants
+from ..reconstruction import reconstruct, reprojection_errors
+from ..solve import solve_three_views
 
 __all__ = ["conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
            "simulated_sequence",
@@ -287,8 +287,8 @@ def simulated_sequence(n_points=200, noise=0.5, rng=0, distance=6.0):
     >>> sequence.cameras.shape, len(sequence.seen_in([0, 1, 2]))
     ((3, 3, 4), 20)
     """
-    from .simulation import random_problem
-    from .vgg import Sequence
+    from ..simulation import random_problem
+    from ..vgg import Sequence
     generator = np.random.default_rng(rng)
     problem = random_problem(rng=generator, n_points=n_points, n_views=3, distance=distance)
     views = problem.views + generator.uniform(-noise, noise, problem.views.shape)

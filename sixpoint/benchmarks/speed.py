@@ -7,7 +7,7 @@ solver -- and the ratios, plus the peak memory per problem of the batch (tracema
 the best of ``--repeat`` runs; the peer's runs alternate with the batch's (two calls each, the
 second warm), so that both see the machine in the same state, and its best run is the one compared.
 
-    python benchmarks/speed.py [--max-n 1000000] [--repeat 5]
+    python -m sixpoint.benchmarks.speed [--max-n 1000000] [--repeat 5]
 """
 
 import os

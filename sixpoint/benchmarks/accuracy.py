@@ -4,14 +4,14 @@ For each route prints: the median and 99.9th percentile of the worst reprojectio
 all returned real roots (px), the same for the true root alone, the median relative error of
 the true invariants, and the share of problems where the true solution is missing (relative
 error above 1e-6).  Then the certificates: the largest residual of a returned root relative to
-the image scale, against the tolerance ``sixpoint.batch.RESIDUAL_TOLERANCE``; how many generic
+the image scale, against the tolerance ``sixpoint.kernel.RESIDUAL_TOLERANCE``; how many generic
 problems are flagged; how many true roots the route finds but the certificate rejects.  A second table explains the tail: the worst roots are spurious solutions
 whose camera centre nearly coincides with one of the six points, so that ``|P X| / (|P| |X|)``
 is small and any double-precision evaluation of ``P X`` loses digits; the point that carries the
 largest error is counted (almost always 5 or 6, whose images are sums of P's columns).  Uses the
 batch solver, which is the same formulation as the scalar one (tested to agree).
 
-    python benchmarks/accuracy.py [--problems 100000]
+    python -m sixpoint.benchmarks.accuracy [--problems 100000]
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ import argparse
 import numpy as np
 
 from sixpoint import solve_three_views_batch, space_invariants
-from sixpoint.batch import RESIDUAL_TOLERANCE, ROUTES, kernel_layout, solve_kernel
+from sixpoint.kernel import RESIDUAL_TOLERANCE, kernel_layout, solve_kernel
+from sixpoint.routes import ROUTES
 from sixpoint.simulation import random_problem
 from sixpoint.solve import canonical_points
 

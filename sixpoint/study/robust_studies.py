@@ -11,8 +11,8 @@ from ..invariants import space_invariants
 from ..reconstruction import reconstruct, reprojection_errors
 from ..simulation import random_problem
 from ..solve import solve_three_views
-from .bundle import bundle_adjust
-from .ransac import ransac_three_views
+from ..robust.bundle import bundle_adjust
+from ..robust.ransac import ransac_three_views
 
 __all__ = ["robust_fit", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
            "disambiguation_study"]
@@ -25,7 +25,7 @@ def robust_fit(sequence, views, threshold=1.0, rng=0):
 
     Examples
     --------
-    >>> from sixpoint.real_data import simulated_sequence
+    >>> from sixpoint.study.real_data import simulated_sequence
     >>> tracks, found, refined = robust_fit(simulated_sequence(n_points=30), (0, 1, 2), threshold=2.0)
     >>> tracks.shape, bool(refined.rms_after < 1.0)
     ((3, 30, 2), True)
@@ -38,7 +38,7 @@ def robust_fit(sequence, views, threshold=1.0, rng=0):
 
 def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=None):
     """For the six-point sets of a Table VII analogue (``table`` from
-    :func:`sixpoint.real_data.table_seven`, its reference points in ``reference``), the
+    :func:`sixpoint.study.real_data.table_seven`, its reference points in ``reference``), the
     invariants from the RANSAC + bundle-adjusted reconstruction beside the minimal solution's.
 
     The six points of each set are triangulated with the refined cameras (inliers or not).
@@ -47,7 +47,7 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
 
     Examples
     --------
-    >>> from sixpoint.real_data import simulated_sequence, table_seven
+    >>> from sixpoint.study.real_data import simulated_sequence, table_seven
     >>> sequence = simulated_sequence(n_points=30, noise=0.2)
     >>> table = table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4])
     >>> summary, per_set = robust_invariants_table(sequence, (0, 1, 2), table, threshold=2.0)

@@ -8,7 +8,7 @@ problems, and glibc told to keep freed memory (:data:`ALLOCATOR`; the script res
 it), so that page faults, which a stand-in's cached arrays would change, are left out.  The
 line-level view came from line_profiler, which is not a dependency of the project.
 
-    python benchmarks/profile_kernel.py [--problems 100000]
+    python -m sixpoint.benchmarks.profile_kernel [--problems 100000]
 """
 
 import os
@@ -21,17 +21,19 @@ import sys  # noqa: E402
 import time  # noqa: E402
 
 import sixpoint.batch as batch  # noqa: E402
+import sixpoint.kernel as kernel  # noqa: E402
 from sixpoint.routes import p5_pencil  # noqa: E402
-from speed import generic_views  # noqa: E402
+from sixpoint.benchmarks.speed import generic_views  # noqa: E402
 
 STAGES = [  # (name, module, attribute)
     ("kernel_layout", batch, "kernel_layout"),
-    ("canonical_views (Appendix)", batch, "canonical_views"),
-    ("invariants_from_coordinates", batch, "invariants_from_coordinates"),
-    ("normalize_relative_invariants", batch, "normalize_relative_invariants"),
+    ("canonical_views (Appendix)", kernel, "canonical_views"),
+    ("invariants_from_coordinates", kernel, "invariants_from_coordinates"),
+    ("normalize_relative_invariants", kernel, "normalize_relative_invariants"),
     ("pencil_cubic (route p5)", p5_pencil, "pencil_cubic"),
-    ("homogeneous_cubic_roots", batch, "homogeneous_cubic_roots"),
+    ("homogeneous_cubic_roots", kernel, "homogeneous_cubic_roots"),
     ("pencil_points (route p5)", p5_pencil, "pencil_points"),
+    ("reprojection_residuals (certificates)", kernel, "reprojection_residuals"),
     ("_collect (sort, outputs)", batch, "_collect"),
 ]
 
@@ -89,6 +91,6 @@ ALLOCATOR = "glibc.malloc.mmap_threshold=100000000:glibc.malloc.trim_threshold=1
 if __name__ == "__main__":
     if os.environ.get("GLIBC_TUNABLES") != ALLOCATOR:      # read by glibc at start-up only
         os.environ["GLIBC_TUNABLES"] = ALLOCATOR
-        os.execv(sys.executable, [sys.executable] + sys.argv)
+        os.execv(sys.executable, [sys.executable, "-m", __spec__.name] + sys.argv[1:])
     print(f"GLIBC_TUNABLES={ALLOCATOR}")
     main()

@@ -18,12 +18,12 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from ._validation import DegenerateConfigurationError
-from .invariants import space_invariants
+from .._validation import DegenerateConfigurationError
+from ..invariants import space_invariants
 from .rig import DATA_DIR, load_rig_parameters, read_rig, rig_centres
-from .simulation import project
-from .batch import solve_three_views_batch
-from .solve import solve_three_views
+from ..simulation import project
+from ..batch import solve_three_views_batch
+from ..solve import solve_three_views
 
 __all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
@@ -214,13 +214,7 @@ def closest_in_batch(result, truth):
     >>> np.round(invariants, 6).tolist(), counts.tolist()
     ([[0.526421, 1.880619, 0.745763]], [3])
     """
-    truth = np.asarray(truth, dtype=float)
-    truth = truth[:, None] if truth.ndim == 2 else truth
-    distance = np.linalg.norm(result.invariants - truth, axis=-1)               # (N, 3)
-    distance = np.where(np.isnan(distance), np.inf, distance)
-    best = np.argmin(distance, axis=-1)
-    closest = result.invariants[np.arange(len(best)), best]
-    return np.where((result.counts > 0)[:, None], closest, np.nan), result.counts
+    return result.closest(truth), result.counts
 
 
 def monte_carlo(views, truth, noise, draws, rng, method="p5"):

@@ -1,15 +1,13 @@
-"""Figures of the simulation study (matplotlib, Agg)."""
+"""Figures of the simulation study (matplotlib; the backend is the caller's: inline in the
+notebooks, ``MPLBACKEND=Agg`` under ``make``)."""
 
 from __future__ import annotations
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from .experiments import ground_truth, paper_points  # noqa: E402
-from .rig import load_rig_parameters, rig_centres  # noqa: E402
+from .experiments import ground_truth, paper_points
+from .rig import load_rig_parameters, rig_centres
 
 __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
            "plot_noise_readings"]
@@ -49,8 +47,8 @@ def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
 
     Examples
     --------
-    >>> from sixpoint.experiments import noise_table, monte_carlo_table
-    >>> from sixpoint.paper_tables import load_paper_table
+    >>> from sixpoint.study.experiments import noise_table, monte_carlo_table
+    >>> from sixpoint.study.paper_tables import load_paper_table
     >>> ours = {"1,2,3": noise_table((1, 2, 3), levels=(0.5, 1.5))}
     >>> mc = {"1,2,3": monte_carlo_table((1, 2, 3), levels=(0.5, 1.5), draws=10)}
     >>> len(plot_noise_sweep(ours, {"1,2,3": load_paper_table(3)}, mc).axes)
@@ -188,7 +186,7 @@ def plot_two_view(comparison):
 def plot_noise_readings(table):
     """Each noise reading's smallest compatibility p-value and magnitude ratio, per rig.
 
-    ``table``: :func:`sixpoint.noise_readings.compatibility_table`.
+    ``table``: :func:`sixpoint.study.noise_readings.compatibility_table`.
 
     Examples
     --------

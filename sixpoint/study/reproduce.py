@@ -1,81 +1,65 @@
 """Regenerate the tables and figures without Jupyter (``python -m sixpoint reproduce``).
 
 Each entry of :data:`TABLES` calls the same package functions as the notebooks, with the same
-parameters and seeds, and writes to ``figures/``.
+parameters and seeds, and writes to the directory the caller names (default ``figures/`` in a
+checkout, see :func:`sixpoint.study.report.default_output`).
 """
 
 from __future__ import annotations
 
+import pathlib
 import sys
 
-__all__ = ["TABLES", "progress_bar", "reproduce"]
+__all__ = ["TABLES", "reproduce"]
 
 
-def progress_bar(iterable, label: str, enabled: bool = True):
-    """Yield from ``iterable``, drawing a text progress bar on stderr.
-
-    Examples
-    --------
-    >>> list(progress_bar(range(3), "counting", enabled=False))
-    [0, 1, 2]
-    """
-    items = list(iterable)
-    for k, item in enumerate(items, start=1):
-        if enabled:
-            filled = int(30 * k / len(items))
-            sys.stderr.write(f"\r{label:<28} [{'#' * filled}{'.' * (30 - filled)}] {k}/{len(items)}")
-            sys.stderr.flush()
-        yield item
-    if enabled:
-        sys.stderr.write("\n")
-
-
-def _table_one(bar):
+def _table_one(bar, out):
     from .experiments import table_one
     from .report import save_table
-    save_table(table_one(), "table1_ours")
+    save_table(table_one(), "table1_ours", directory=out)
 
 
-def _table_two(bar):
+def _table_two(bar, out):
     from .experiments import table_two
     from .report import save_table
-    save_table(table_two(), "table2_ours")
+    save_table(table_two(), "table2_ours", directory=out)
 
 
 def _noise_table(triplet, number):
-    def run(bar):
+    def run(bar, out):
         from .experiments import noise_table
         from .report import save_table
-        save_table(noise_table(triplet), f"table{number}_ours")
+        save_table(noise_table(triplet), f"table{number}_ours", directory=out)
     return run
 
 
-def _monte_carlo(bar):
+def _monte_carlo(bar, out):
     from .experiments import monte_carlo_table
     from .report import save_table
     triplets = {"1,2,3": (1, 2, 3), "4,5,6": (4, 5, 6), "7,8,9": (7, 8, 9)}
     for k, (label, t) in enumerate(bar(list(triplets.items()), "Monte Carlo, Tables III-V")):
         save_table(monte_carlo_table(t, draws=1000, rng=k), f"monte_carlo_{label.replace(',', '')}",
-                   digits=5)
+                   digits=5, directory=out)
 
 
-def _distance(bar):
+def _distance(bar, out):
     from .experiments import distance_study
     from .plots import plot_distance
     from .report import save_figure, save_table
     study = distance_study(noise=1.5, draws=100, rng=7, progress=lambda it: bar(it, "84 triplets"))
-    save_table(study, "distance_study", digits=5)
-    save_figure(plot_distance(study), "distance")
+    save_table(study, "distance_study", digits=5, directory=out)
+    save_figure(plot_distance(study), "distance", directory=out)
 
 
-def _table_six(bar):
+def _table_six(bar, out):
     from .report import save_table
     from .sequence_study import table_six
-    save_table(table_six(noise=1.0), "table6_ours", digits=4)
+    save_table(table_six(noise=1.0), "table6_ours", digits=4, directory=out)
 
 
-def _table_seven(bar):
-    from . import real_data, vgg
+def _table_seven(bar, out):
+    from .. import vgg
+    from . import real_data
     from .report import save_table
     try:
         sequences = {n: vgg.load_sequence(n) for n in ("merton_college_I", "model_house")}
@@ -87,7 +71,7 @@ def _table_seven(bar):
     for name, views in bar(cases, "Table VII analogues"):
         reference = real_data.choose_reference_points(sequences[name], views)
         save_table(real_data.table_seven(sequences[name], views, reference),
-                   f"table7_{name}_{''.join(map(str, views))}", digits=6)
+                   f"table7_{name}_{''.join(map(str, views))}", digits=6, directory=out)
 
 
 #: Table name -> function writing it (and its figure) under figures/.
@@ -99,22 +83,27 @@ TABLES = {
 }
 
 
-def reproduce(names, progress: bool = True) -> None:
-    """Regenerate the named tables (keys of :data:`TABLES`), with progress bars on stderr.
+def reproduce(names, progress: bool = True, out=None) -> list:
+    """Regenerate the named tables (keys of :data:`TABLES`) under ``out`` (default
+    :func:`~sixpoint.study.report.default_output`), with tqdm progress bars on stderr; returns
+    the paths written.
 
     Examples
     --------
     >>> import pathlib, tempfile
-    >>> import sixpoint.report as report
-    >>> saved, report.FIGURES_DIR = report.FIGURES_DIR, pathlib.Path(tempfile.mkdtemp())
-    >>> reproduce(["III"], progress=False)
-    >>> sorted(p.name for p in report.FIGURES_DIR.iterdir())
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> [p.name for p in reproduce(["III"], progress=False, out=out)]
     ['table3_ours.csv', 'table3_ours.md']
-    >>> report.FIGURES_DIR = saved
     """
-    enabled = progress
-    bar = lambda iterable, label: progress_bar(iterable, label, enabled)
+    from tqdm import tqdm
+
+    from .report import default_output
+
+    out = pathlib.Path(default_output() if out is None else out)
+    out.mkdir(parents=True, exist_ok=True)
+    before = {p: p.stat().st_mtime_ns for p in out.iterdir()}
+    bar = lambda iterable, label: tqdm(iterable, desc=label, disable=not progress,
+                                       file=sys.stderr, leave=False)
     for name in names:
-        if enabled:
-            sys.stderr.write(f"Table {name}\n")
-        TABLES[name](bar)
+        TABLES[name](bar, out)
+    return sorted(p for p in out.iterdir() if before.get(p) != p.stat().st_mtime_ns)

@@ -20,11 +20,11 @@ import pathlib
 import numpy as np
 import pandas as pd
 
-from .batch import solve_three_views_batch
+from ..batch import solve_three_views_batch
 from .experiments import ground_truth, paper_points
 from .paper_tables import load_paper_table
 from .rig import DATA_DIR, load_rig_parameters, nine_view_rig
-from .simulation import project
+from ..simulation import project
 
 __all__ = ["UNIQUE", "SPURIOUS_TRIPLETS", "VARIANTS_FILE", "object_in_view_radius", "rig_views",
            "fingerprints", "scan", "sensitivity", "variant_parameters", "write_variants",
@@ -195,7 +195,7 @@ def variant_parameters() -> dict:
         "in_view": {"description": "today's rig at the smallest distance at which a 50 cm "
                     "object fits in the 512 px image",
                     "radius_cm": round(object_in_view_radius(today["focal_px"]), 1)},
-        "fitted": {"description": "the rig of sixpoint.rig_fit.scan that best reproduces the "
+        "fitted": {"description": "the rig of sixpoint.study.rig_fit.scan that best reproduces the "
                    "asterisks and Table II's spurious roots (noise-free)",
                    **{k: (int(best[k]) if k == "direction" else float(best[k]))
                       for k in _FITTED_KEYS}},

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import importlib
+import pathlib
 import platform
 
-__all__ = ["version_record", "save_table", "save_figure", "tidy_notebook"]
+__all__ = ["version_record", "default_output", "save_table", "save_figure", "tidy_notebook"]
 
 PACKAGES = ("sixpoint", "numpy", "scipy", "sympy", "pandas", "matplotlib")
 
@@ -27,7 +28,22 @@ def version_record(packages=PACKAGES) -> None:
     print("  ".join(f"{k} {v}" for k, v in versions.items()))
 
 
-FIGURES_DIR = __import__("pathlib").Path(__file__).resolve().parents[1] / "figures"
+def default_output():
+    """Where tables and figures go when the caller names no directory: ``figures/`` of the
+    checkout this package runs from, else ``figures/`` in the working directory.
+
+    Examples
+    --------
+    >>> default_output().name
+    'figures'
+    """
+    checkout = pathlib.Path(__file__).resolve().parents[2]
+    if (checkout / "pyproject.toml").is_file() and (checkout / "notebooks").is_dir():
+        return checkout / "figures"
+    return pathlib.Path.cwd() / "figures"
+
+
+FIGURES_DIR = default_output()
 
 
 def save_table(frame, name: str, digits: int = 6, directory=None):

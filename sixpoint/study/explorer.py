@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .error_model import first_order_sd
+from ..error_model import first_order_sd
 from .experiments import closest_in_batch, ground_truth, paper_noise, paper_points
-from .batch import solve_three_views_batch
+from ..batch import solve_three_views_batch
 from .rig import load_rig_parameters, nine_view_rig
-from .simulation import project
-from .solve import solve_three_views
+from ..simulation import project
+from ..solve import solve_three_views
 
 __all__ = ["explore"]
 

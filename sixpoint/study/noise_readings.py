@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .batch import solve_three_views_batch
+from ..batch import solve_three_views_batch
 from .experiments import (NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS, closest_in_batch,
                           exact_views, ground_truth)
 from .paper_tables import load_paper_table
@@ -182,7 +182,7 @@ def statistics(tables: dict, truth) -> dict:
 
     Examples
     --------
-    >>> from sixpoint.experiments import ground_truth
+    >>> from sixpoint.study.experiments import ground_truth
     >>> truth = ground_truth()
     >>> s = statistics({"one": np.tile(truth, (7, 1)) + np.arange(7)[:, None] * 1e-3,
     ...                 "two": np.tile(truth, (4, 1)) + np.arange(4)[:, None] * 1e-3,
@@ -266,7 +266,7 @@ def compatibility_table(rigs: dict, readings=None, draws=300, rng=0, progress=No
 
     Examples
     --------
-    >>> from sixpoint.rig_fit import rig_views
+    >>> from sixpoint.study.rig_fit import rig_views
     >>> table = compatibility_table({"today": rig_views()}, readings=["shared_scaled"], draws=5)
     >>> table[["reading", "rig"]].values.tolist()
     [['shared_scaled', 'today']]
@@ -317,7 +317,7 @@ def first_order_table(views=None, readings=None, level=1.5, draws=300, rng=0,
     >>> table.columns.tolist()[:3]
     ['reading', 'triplet', 'predicted_sd_a']
     """
-    from .error_model import invariant_jacobian
+    from ..error_model import invariant_jacobian
 
     views = exact_views() if views is None else views
     readings = list(READINGS) if readings is None else list(readings)
@@ -437,7 +437,7 @@ def tables_beside(readings_and_rigs, rigs: dict, rng=0) -> dict:
 
     Examples
     --------
-    >>> from sixpoint.rig_fit import rig_views
+    >>> from sixpoint.study.rig_fit import rig_views
     >>> frames = tables_beside([("shared_scaled", "today")], {"today": rig_views()})
     >>> frames["III"].columns.get_level_values(0).unique().tolist()
     ['paper', 'shared_scaled / today']

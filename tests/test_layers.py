@@ -1,0 +1,88 @@
+"""The two layers: the solver library (``sixpoint`` outside ``sixpoint.study``) needs numpy and
+scipy only and never imports the study; ``python -m sixpoint`` (``__main__``) joins them."""
+
+import ast
+import json
+import pathlib
+import subprocess
+import sys
+
+PACKAGE = pathlib.Path(__file__).resolve().parents[1] / "sixpoint"
+#: Library modules with a tool of their own: the cubic's generator needs sympy (the ``derive``
+#: extra), and runs only to regenerate ``cubic_coefficients.py``.
+OWN_TOOLS = {"sixpoint.routes.derive_cubic_coefficients"}
+
+
+def library_modules():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        relative = path.relative_to(PACKAGE.parent).with_suffix("")
+        if relative.parts[1] == "study" or relative.name == "__main__":
+            continue
+        name = ".".join(relative.parts)
+        yield path, name[:-len(".__init__")] if name.endswith(".__init__") else name
+
+
+def imported_modules(path, name):
+    """Absolute names of every module ``path`` (module ``name``) imports, at any depth."""
+    package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            yield from (alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = package[:len(package) - node.level + 1] if node.level else []
+            module = ".".join(base + ([node.module] if node.module else []))
+            yield module
+            yield from (f"{module}.{alias.name}" for alias in node.names)
+
+
+def test_the_library_never_imports_the_study():
+    offenders = [f"{name} imports {module}" for path, name in library_modules()
+                 for module in imported_modules(path, name)
+                 if module == "sixpoint.study" or module.startswith("sixpoint.study.")]
+    assert not offenders, offenders
+
+
+def test_the_direction_check_sees_relative_imports(tmp_path):
+    """The check above would catch a library module importing the study (it can fail)."""
+    path = tmp_path / "kernel.py"
+    path.write_text("from ..study import experiments\nfrom ..study.plots import plot_rig\n")
+    found = set(imported_modules(path, "sixpoint.robust.kernel"))
+    assert "sixpoint.study.experiments" in found and "sixpoint.study.plots.plot_rig" in found
+
+
+def test_the_library_needs_numpy_and_scipy_only():
+    """Every library module imported in a fresh interpreter: neither pandas nor matplotlib (nor
+    any other third-party package but numpy and scipy) is loaded."""
+    names = [name for _, name in library_modules() if name not in OWN_TOOLS]
+    code = ("import importlib, json, sys\n"
+            f"for name in {names!r}: importlib.import_module(name)\n"
+            "print(json.dumps(sorted({m.split('.')[0] for m in sys.modules})))")
+    loaded = set(json.loads(subprocess.run([sys.executable, "-c", code], capture_output=True,
+                                           text=True, check=True).stdout))
+    assert not loaded & {"pandas", "matplotlib", "ipywidgets", "tqdm", "cv2", "sympy"}
+    third_party = {m for m in loaded if m not in sys.stdlib_module_names and not m.startswith("_")}
+    assert third_party <= {"numpy", "scipy", "sixpoint"}, third_party - {"numpy", "scipy", "sixpoint"}
+
+
+def test_the_wheel_ships_every_data_file():
+    """``data/`` is the source of truth; the wheel carries it as ``sixpoint.study.data`` through
+    the package-data globs of pyproject.toml, which must match every file the code may read."""
+    import fnmatch
+    import tomllib
+    root = PACKAGE.parent
+    config = tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]
+    assert config["package-dir"]["sixpoint.study.data"] == "data"
+    globs = config["package-data"]["sixpoint.study.data"]
+    files = [p.relative_to(root / "data").as_posix() for p in (root / "data").rglob("*")
+             if p.is_file() and p.suffix != ".md" and p.name != "__init__.py"
+             and "__pycache__" not in p.parts]
+    assert files and all(any(fnmatch.fnmatch(f, g) and f.count("/") == g.count("/")
+                             for g in globs) for f in files), files
+
+
+def test_study_data_is_read_through_importlib_resources():
+    from importlib.resources import files
+
+    from sixpoint.study.rig import DATA_DIR
+    assert DATA_DIR == files("sixpoint.study.data")
+    assert (DATA_DIR / "six_points.csv").is_file()
