@@ -35,6 +35,8 @@ class DegenerateConfigurationError(ValueError):
     :class:`ValueError`, so ``except ValueError`` catches it too.
     """
 
+    __module__ = "sixpoint"           # shown as it is imported: sixpoint.DegenerateConfigurationError
+
 
 def _as_real_array(value, name: str, allow_nonfinite: bool = False,
                    copy: bool = True) -> np.ndarray:

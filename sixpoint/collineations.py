@@ -100,7 +100,7 @@ def plane_collineation(points) -> np.ndarray:
     >>> plane_collineation([[0., 0.], [1., 1.], [2., 2.], [0., 1.]])
     Traceback (most recent call last):
     ...
-    sixpoint._validation.DegenerateConfigurationError: `points`: points 1, 2, 3 are collinear
+    sixpoint.DegenerateConfigurationError: `points`: points 1, 2, 3 are collinear
     """
     return plane_collineation_checked(as_points(points, "points", (2, 3), count=4), "points")
 
@@ -167,7 +167,7 @@ def space_collineation(points) -> np.ndarray:
     >>> space_collineation([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 0, 1]])
     Traceback (most recent call last):
     ...
-    sixpoint._validation.DegenerateConfigurationError: `points`: points 1, 2, 3, 4 are coplanar
+    sixpoint.DegenerateConfigurationError: `points`: points 1, 2, 3, 4 are coplanar
     """
     return space_collineation_checked(as_points(points, "points", (3, 4), count=5), "points")
 

@@ -11,17 +11,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from .solve import solve_three_views
+from .solve import closest_solution, solve_three_views
+from .routes import DEFAULT_METHOD
 
 __all__ = ["invariant_jacobian", "first_order_covariance", "first_order_sd"]
 
 
 def _follow(views, reference, method):
     solutions = solve_three_views(views, method=method)
-    return min(solutions, key=lambda s: np.linalg.norm(s.invariants - reference)).invariants
+    return closest_solution(solutions, reference).invariants
 
 
-def invariant_jacobian(views, invariants, step=1e-5, method="p5") -> np.ndarray:
+def invariant_jacobian(views, invariants, step=1e-5, method=DEFAULT_METHOD) -> np.ndarray:
     """``d(alpha, beta, gamma) / d(image coordinates)``, shape (3, 36), for views (3, 6, 2).
 
     ``invariants`` (3,) picks the solution to differentiate (the closest root is followed).
@@ -46,7 +47,7 @@ def invariant_jacobian(views, invariants, step=1e-5, method="p5") -> np.ndarray:
     return jacobian
 
 
-def first_order_covariance(views, invariants, noise, method="p5") -> np.ndarray:
+def first_order_covariance(views, invariants, noise, method=DEFAULT_METHOD) -> np.ndarray:
     """Covariance (3, 3) of the invariants under uniform noise of +-``noise`` px.
 
     Examples
@@ -62,7 +63,7 @@ def first_order_covariance(views, invariants, noise, method="p5") -> np.ndarray:
     return J @ J.T * noise ** 2 / 3
 
 
-def first_order_sd(views, invariants, noise, method="p5") -> np.ndarray:
+def first_order_sd(views, invariants, noise, method=DEFAULT_METHOD) -> np.ndarray:
     """Predicted standard deviations (3,) of ``(alpha, beta, gamma)`` at +-``noise`` px.
 
     Examples

@@ -24,7 +24,7 @@ from .routes.p5_pencil import QUADRICS, complement_of_ones
 from .invariants import view_invariants
 from .solve import Solution, canonical_points
 
-__all__ = ["linear_relative_invariants", "solve_five_views"]
+__all__ = ["linear_relative_invariants", "solve_many_views", "solve_five_views"]
 
 _COMPLEMENT = complement_of_ones()
 
@@ -52,8 +52,8 @@ def linear_relative_invariants(invariants) -> np.ndarray:
     return a + n
 
 
-def solve_five_views(views) -> Solution:
-    """Invariants of six points from V >= 5 views by the linear method of Sec. IV-E.
+def solve_many_views(views) -> Solution:
+    """Invariants of six points from V >= 4 views by the linear method of Sec. IV-E.
 
     Parameters
     ----------
@@ -70,7 +70,7 @@ def solve_five_views(views) -> Solution:
     Raises
     ------
     ValueError
-        Wrong shape, fewer than five views, NaN or infinity.
+        Wrong shape, fewer than four views, NaN or infinity.
     TypeError
         Non-numeric input.
     DegenerateConfigurationError
@@ -83,15 +83,15 @@ def solve_five_views(views) -> Solution:
     Examples
     --------
     >>> import numpy as np
-    >>> from sixpoint import solve_five_views, space_invariants
+    >>> from sixpoint import solve_many_views, space_invariants
     >>> from sixpoint.simulation import random_problem
-    >>> problem = random_problem(rng=4, n_views=5)
-    >>> solution = solve_five_views(problem.views)
+    >>> problem = random_problem(rng=4, n_views=4)
+    >>> solution = solve_many_views(problem.views)
     >>> bool(np.allclose(solution.invariants, space_invariants(problem.points), rtol=1e-9))
     True
     """
 
-    stack = as_point_stack(views, "views", (2, 3), count=6, min_views=5)
+    stack = as_point_stack(views, "views", (2, 3), count=6, min_views=4)
     _, _, _, invariants = view_invariants(stack)     # raises, naming the view and the points
     point = point_from_relative_invariants(linear_relative_invariants(invariants)).real
     point = polish_points(point[:, None], invariants.T)[:, 0]
@@ -104,3 +104,7 @@ def solve_five_views(views) -> Solution:
     return Solution(invariants_of_points(point), point,
                     np.transpose(cameras[:, :, 0], (2, 0, 1)), canonical_points(point), True,
                     "linear", float(residual[0]))
+
+
+#: The earlier name: the paper speaks of five views, the linear method needs four.
+solve_five_views = solve_many_views

@@ -73,7 +73,7 @@ def space_canonical_point(X) -> np.ndarray:
     return point / np.linalg.norm(point)
 
 
-def space_invariants(X) -> tuple[float, float, float]:
+def space_invariants(X) -> np.ndarray:
     """The three projective invariants of six points in space (Sec. II, III-A).
 
     Points 1-5 are sent to the canonical basis of P^3 by the space collineation of the
@@ -87,8 +87,8 @@ def space_invariants(X) -> tuple[float, float, float]:
 
     Returns
     -------
-    alpha, beta, gamma : float
-        ``X/T``, ``Y/T`` and ``Z/T`` of point 6.
+    invariants : ndarray, shape (3,)
+        ``(alpha, beta, gamma) = (X/T, Y/T, Z/T)`` of point 6.
 
     Raises
     ------
@@ -110,12 +110,12 @@ def space_invariants(X) -> tuple[float, float, float]:
 
     >>> from sixpoint import space_invariants
     >>> X = [[2, 0, 12], [0, 6, 0], [12, 0, 14], [0, 6, 6], [-1.5, 19.5, 0], [0, 12, 12]]
-    >>> [round(v, 6) for v in space_invariants(X)]
-    [0.526421, 1.880619, 0.745763]
+    >>> np.round(space_invariants(X), 6)
+    array([0.526421, 1.880619, 0.745763])
     >>> space_invariants([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 0, 1], [1, 2, 3]])
     Traceback (most recent call last):
     ...
-    sixpoint._validation.DegenerateConfigurationError: `X`: points 1, 2, 3, 4 are coplanar
+    sixpoint.DegenerateConfigurationError: `X`: points 1, 2, 3, 4 are coplanar
     """
     point = space_canonical_point(X)
     if abs(point[3]) < RELATIVE_TOLERANCE:
@@ -123,8 +123,7 @@ def space_invariants(X) -> tuple[float, float, float]:
             "`X`: point 6 lies in the plane of points 1, 2, 3, so T = 0 and X/T, Y/T, Z/T are "
             "infinite"
         )
-    alpha, beta, gamma = point[:3] / point[3]
-    return float(alpha), float(beta), float(gamma)
+    return point[:3] / point[3]
 
 
 def image_basis_coordinates(x) -> tuple[np.ndarray, np.ndarray]:
@@ -268,7 +267,7 @@ def image_invariants(x) -> np.ndarray:
     >>> image_invariants([[0, 0], [1, 1], [2, 2], [1, 0], [2, 3], [5, 1]])
     Traceback (most recent call last):
     ...
-    sixpoint._validation.DegenerateConfigurationError: `x`: points 1, 2, 3 are collinear
+    sixpoint.DegenerateConfigurationError: `x`: points 1, 2, 3 are collinear
     """
     p5, p6 = image_basis_coordinates(x)
     return _normalized(invariants_from_coordinates(p5, p6))

@@ -21,9 +21,12 @@ so that a caller can see how close to critical the data are.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from ._validation import DegenerateConfigurationError
+from ._validation import DegenerateConfigurationError, _as_real_array
+from .reconstruction import check_cameras
 
 __all__ = ["CRITICAL_TOLERANCE", "SelfCalibration", "self_calibrate", "reference_calibration",
            "metric_points"]
@@ -45,9 +48,28 @@ def _quadratic_row(a, b):
     return np.array([a[i] * b[j] + (a[j] * b[i] if i != j else 0) for i, j in _PAIRS])
 
 
-class SelfCalibration(dict):
-    """``K`` (3, 3), ``focal``, ``rectification`` H (4, 4) (metric cameras are ``P @ H``),
-    ``quadric`` Q* (4, 4) and ``singular_values`` of the linear system."""
+@dataclass(frozen=True)
+class SelfCalibration:
+    """The result of :func:`self_calibrate`.
+
+    Attributes
+    ----------
+    K : ndarray, shape (3, 3)
+    focal : float
+        Pixels.
+    rectification : ndarray, shape (4, 4)
+        H: the metric cameras are ``P @ H``.
+    quadric : ndarray, shape (4, 4)
+        The absolute dual quadric Q*.
+    singular_values : ndarray
+        Of the linear system, to see how close to critical the data are.
+    """
+
+    K: np.ndarray
+    focal: float
+    rectification: np.ndarray
+    quadric: np.ndarray
+    singular_values: np.ndarray
 
 
 def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
@@ -67,6 +89,11 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
 
     Raises
     ------
+    ValueError
+        Fewer than 3 cameras, a rank-deficient camera, NaN or infinity, a ``principal_point``
+        that is not 2 finite numbers, or ``scale`` not positive.
+    TypeError
+        Non-numeric input.
     DegenerateConfigurationError
         A critical motion (the linear system's two smallest singular values are both below
         ``CRITICAL_TOLERANCE`` of the largest), or the estimated absolute conic is not
@@ -80,16 +107,22 @@ def self_calibrate(cameras, principal_point, scale=1000.0) -> SelfCalibration:
     >>> problem = random_problem(rng=5)                        # focal 800 px, centre (256, 256)
     >>> calibrations = [self_calibrate(s.cameras, (256, 256))
     ...                 for s in solve_three_views(problem.views)]
-    >>> bool(min(abs(c["focal"] - 800) for c in calibrations) < 1e-6 * 800)
+    >>> bool(min(abs(c.focal - 800) for c in calibrations) < 1e-6 * 800)
     True
     >>> orbit = np.array([[[np.cos(a), 0, np.sin(a), 0], [0, 1, 0, 0], [-np.sin(a), 0, np.cos(a), 5]]
     ...                   for a in (0.0, 0.4, 0.9)])         # rotations about one axis: critical
     >>> self_calibrate(np.einsum("ij,vjk->vik", np.diag([800, 800, 1.0]), orbit), (0, 0))
     Traceback (most recent call last):
     ...
-    sixpoint._validation.DegenerateConfigurationError: `cameras`: a critical motion for self-calibration: the linear system has a 2-dimensional null space (singular values below 1e-08 of the largest), so the focal length is not determined
+    sixpoint.DegenerateConfigurationError: `cameras`: a critical motion for self-calibration: the linear system has a 2-dimensional null space (singular values below 1e-08 of the largest), so the focal length is not determined
     """
-    cameras = np.asarray(cameras, dtype=float)
+    cameras = check_cameras(cameras, views=3)
+    principal_point = _as_real_array(principal_point, "principal_point")
+    if principal_point.shape != (2,):
+        raise ValueError(f"`principal_point` must be 2 numbers (u, v), got shape "
+                         f"{principal_point.shape}")
+    if not (np.isfinite(scale) and scale > 0):
+        raise ValueError(f"`scale` must be a positive number, got {scale!r}")
     T = np.array([[1 / scale, 0, -principal_point[0] / scale],
                   [0, 1 / scale, -principal_point[1] / scale], [0, 0, 1.0]])
     normal = np.einsum("ij,vjk->vik", T, cameras)

@@ -13,7 +13,7 @@ from .kernel import (REAL_TOLERANCE, RESIDUAL_TOLERANCE, cameras_from_points, in
 from .routes import DEFAULT_METHOD, get_route
 from .invariants import view_invariants
 
-__all__ = ["Solution", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views",
+__all__ = ["Solution", "DEFAULT_METHOD", "REAL_TOLERANCE", "solve_three_views", "closest_solution",
            "view_invariants", "canonical_points"]
 
 
@@ -35,7 +35,7 @@ class Solution:
     points : ndarray, shape (6, 4)
         The six points in that frame.
     is_real : bool
-        False for a complex root (returned only with ``include_complex=True``); its arrays are
+        False for a complex root (returned only with ``return_complex=True``); its arrays are
         then complex.
     method : str
         The route that found it.
@@ -79,7 +79,7 @@ def _check_independent(invariants: np.ndarray, name: str) -> None:
 
 
 def solve_three_views(views, *, method: str = DEFAULT_METHOD,
-                      include_complex: bool = False) -> list[Solution]:
+                      return_complex: bool = False) -> list[Solution]:
     """Invariants and cameras from six points seen in three uncalibrated views.
 
     Each view's points 1-4 go to the canonical basis of P^2 (plane collineation), giving the
@@ -95,7 +95,7 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
     method : {"p5", "cubic"}
         ``"cubic"``: the paper's route (resultants, cubic (9) in X/T, then (10) and (4));
         ``"p5"``: the P^5 pencil of the remark in Sec. IV-E.  See README for their accuracy.
-    include_complex : bool
+    return_complex : bool
         Also return complex roots (``Solution.is_real`` False).
 
     Returns
@@ -152,7 +152,7 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
                 "e.g. four of points 1-5 coplanar in space)")
         raise DegenerateConfigurationError("`views`: the cubic of the problem is degenerate")
     keep = [r for r in range(3) if result["accepted"][r, 0]
-            and (result["is_real"][r, 0] or include_complex)]
+            and (result["is_real"][r, 0] or return_complex)]
     solutions = []
     for r in keep:
         is_real = bool(result["is_real"][r, 0])
@@ -169,3 +169,34 @@ def solve_three_views(views, *, method: str = DEFAULT_METHOD,
                                   float(result["residual"][r, 0])))
     solutions.sort(key=lambda s: (not s.is_real, float(np.real(s.invariants[0]))))
     return solutions
+
+
+def closest_solution(solutions, reference):
+    """The solution whose invariants are closest to ``reference`` (Euclidean distance): the
+    paper's choice among several (Sec. VI-A.2).  For a batch, :meth:`BatchSolutions.closest`.
+
+    Parameters
+    ----------
+    solutions : list of Solution
+    reference : array_like, shape (3,)
+
+    Returns
+    -------
+    Solution or None
+        None when ``solutions`` is empty.
+
+    Examples
+    --------
+    >>> from sixpoint import space_invariants
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0)
+    >>> best = closest_solution(solve_three_views(problem.views), space_invariants(problem.points))
+    >>> bool(np.allclose(best.invariants, space_invariants(problem.points), rtol=1e-9))
+    True
+    >>> closest_solution([], [0.0, 0.0, 0.0]) is None
+    True
+    """
+    reference = np.asarray(reference, dtype=float)
+    if not solutions:
+        return None
+    return min(solutions, key=lambda s: float(np.linalg.norm(s.invariants - reference)))

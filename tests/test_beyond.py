@@ -10,6 +10,7 @@ from sixpoint.robust import bundle_adjust, ransac_three_views
 from sixpoint.robust.ransac import required_iterations
 from sixpoint.study.robust_studies import choose_by_fourth_view, choose_by_seventh_point
 from sixpoint.self_calibration import reference_calibration, self_calibrate
+from sixpoint.solve import closest_solution
 from sixpoint.simulation import random_problem
 from sixpoint.study.two_view_study import opencv_seven_point
 from sixpoint.two_view import invariants_from_fundamental, seven_point_fundamental
@@ -199,13 +200,12 @@ class TestSelfCalibration:
         for seed in range(10):
             problem = random_problem(rng=seed)
             truth = space_invariants(problem.points)
-            best = min(solve_three_views(problem.views),
-                       key=lambda s: np.linalg.norm(s.invariants - truth))
+            best = closest_solution(solve_three_views(problem.views), truth)
             result = self_calibrate(best.cameras, (256, 256))
-            assert abs(result["focal"] - 800) < 1e-6 * 800, seed
-            metric = np.einsum("vij,jk->vik", best.cameras, result["rectification"])
+            assert abs(result.focal - 800) < 1e-6 * 800, seed
+            metric = np.einsum("vij,jk->vik", best.cameras, result.rectification)
             K = reference_calibration(metric[0])
-            np.testing.assert_allclose(K, result["K"], rtol=1e-5, atol=1e-3)
+            np.testing.assert_allclose(K, result.K, rtol=1e-5, atol=1e-3)
 
     def test_reference_calibration(self):
         K = reference_calibration(random_problem(rng=0).cameras[1])
@@ -215,8 +215,7 @@ class TestSelfCalibration:
         """The nine-view rig's cameras orbit one axis: two null vectors, no focal length."""
         from sixpoint.study import experiments
         views = experiments.exact_views()[[0, 4, 8]]
-        rig = min(solve_three_views(views),
-                  key=lambda s: np.linalg.norm(s.invariants - experiments.ground_truth()))
+        rig = closest_solution(solve_three_views(views), experiments.ground_truth())
         with pytest.raises(DegenerateConfigurationError, match="2-dimensional null space"):
             self_calibrate(rig.cameras, (256, 256))
 
@@ -253,9 +252,8 @@ def test_metric_upgrade_recovers_shape():
     from sixpoint.self_calibration import metric_points
     problem = random_problem(rng=3, n_points=25)
     truth = space_invariants(problem.points[:6])
-    best = min(solve_three_views(problem.views[:, :6]),
-               key=lambda s: np.linalg.norm(s.invariants - truth))
-    H = self_calibrate(best.cameras, (256, 256))["rectification"]
+    best = closest_solution(solve_three_views(problem.views[:, :6]), truth)
+    H = self_calibrate(best.cameras, (256, 256)).rectification
     metric = metric_points(reconstruct(best.cameras, problem.views), H)
     a, b = np.triu_indices(25, 1)
     ratio = (np.linalg.norm(metric[a] - metric[b], axis=1)

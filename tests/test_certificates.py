@@ -169,6 +169,6 @@ def test_generic_problems_all_certified(method):
 
 def test_complex_roots_are_certified_too():
     problem = random_problem(rng=8)        # one real and two complex solutions
-    solutions = solve_three_views(problem.views, include_complex=True)
+    solutions = solve_three_views(problem.views, return_complex=True)
     assert [s.is_real for s in solutions] == [True, False, False]
     assert max(s.residual for s in solutions) < 1e-9

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from sixpoint import solve_five_views, space_invariants
+from sixpoint import solve_five_views, solve_many_views, space_invariants
 from sixpoint.five_views import linear_relative_invariants
 from sixpoint.simulation import random_problem
 from sixpoint.invariants import view_invariants
@@ -37,5 +37,14 @@ def test_four_views_suffice_for_the_corrected_method():
 
 
 def test_too_few_views():
-    with pytest.raises(ValueError, match="at least 5 views"):
-        solve_five_views(random_problem(rng=0, n_views=4).views)
+    with pytest.raises(ValueError, match="at least 4 views"):
+        solve_many_views(random_problem(rng=0, n_views=3).views)
+
+
+def test_four_views_suffice_and_the_old_name_remains():
+    """The linear method needs four views (the paper says five); ``solve_five_views`` is the
+    earlier name of ``solve_many_views``."""
+    problem = random_problem(rng=6, n_views=4)
+    np.testing.assert_allclose(solve_many_views(problem.views).invariants,
+                               space_invariants(problem.points), rtol=1e-8)
+    assert solve_five_views is solve_many_views

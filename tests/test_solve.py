@@ -49,7 +49,7 @@ class TestSolveThreeViews:
         counts = set()
         for seed in range(40):
             solutions = solve_three_views(random_problem(rng=seed).views, method=method,
-                                          include_complex=True)
+                                          return_complex=True)
             assert len(solutions) == 3
             reals = sum(s.is_real for s in solutions)
             counts.add(reals)

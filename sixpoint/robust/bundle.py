@@ -27,7 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..epipolar import camera_centre
-from ..reconstruction import reprojection_errors
+from .._validation import as_point_stack, as_points
+from ..reconstruction import check_cameras, reprojection_errors
 
 __all__ = ["BundleResult", "bundle_adjust"]
 
@@ -160,7 +161,11 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
     Raises
     ------
     ValueError
-        An unknown ``loss``, or ``max_nfev`` not a positive integer.
+        Shapes that disagree (V cameras, n points, V views of n tracks), a rank-deficient
+        camera, NaN or infinity, a track at infinity, an unknown ``loss``, ``f_scale`` not
+        positive, or ``max_nfev`` not a positive integer.
+    TypeError
+        Non-numeric input.
 
     Examples
     --------
@@ -174,9 +179,14 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
     >>> bool(result.rms_after < result.rms_before)
     True
     """
-    cameras = np.asarray(cameras, dtype=float)
-    points = np.asarray(points, dtype=float)
-    tracks = np.asarray(tracks, dtype=float)[..., :2]
+    cameras = check_cameras(cameras, views=2)
+    points = as_points(points, "points", (3, 4))
+    tracks = as_point_stack(tracks, "tracks", (2, 3), count=len(points), views=len(cameras))
+    if np.any(np.abs(tracks[..., 2]) <= 1e-12 * np.abs(tracks).max(axis=-1)):
+        raise ValueError("`tracks` contains a point at infinity")
+    tracks = tracks[..., :2] / tracks[..., 2:]
+    if not (np.isfinite(f_scale) and f_scale > 0):
+        raise ValueError(f"`f_scale` must be a positive number, got {f_scale!r}")
     if loss not in _LOSSES:
         raise ValueError(f"`loss` must be one of {sorted(_LOSSES)}, got {loss!r}")
     if not (isinstance(max_nfev, (int, np.integer)) and max_nfev >= 1):

@@ -20,6 +20,7 @@ import numpy as np
 from .._validation import DegenerateConfigurationError, as_point_stack
 from ..reconstruction import reconstruct, reprojection_errors
 from ..batch import solve_three_views_batch
+from ..routes import DEFAULT_METHOD
 
 __all__ = ["RansacResult", "ransac_three_views", "required_iterations"]
 
@@ -67,7 +68,7 @@ def required_iterations(inlier_ratio: float, confidence: float, sample_size: int
 
 
 def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000, rng=None,
-                       method="p5", batch=16) -> RansacResult:
+                       method=DEFAULT_METHOD, batch=16) -> RansacResult:
     """Robust cameras of three views from n >= 6 point tracks.
 
     Parameters

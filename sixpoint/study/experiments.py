@@ -23,7 +23,9 @@ from ..invariants import space_invariants
 from .rig import DATA_DIR, load_rig_parameters, read_rig, rig_centres
 from ..simulation import project
 from ..batch import solve_three_views_batch
+from ..solve import closest_solution as _closest
 from ..solve import solve_three_views
+from ..routes import DEFAULT_METHOD
 
 __all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
@@ -97,11 +99,11 @@ def closest_solution(solutions, truth):
     """
     if not solutions:
         return np.full(3, np.nan), 0
-    best = min(solutions, key=lambda s: np.linalg.norm(s.invariants - truth))
+    best = _closest(solutions, truth)
     return best.invariants, len(solutions)
 
 
-def solve_closest(views, truth, method="p5"):
+def solve_closest(views, truth, method=DEFAULT_METHOD):
     """:func:`closest_solution` of :func:`solve_three_views`; degenerate draws give NaNs, 0.
 
     Examples
@@ -217,7 +219,7 @@ def closest_in_batch(result, truth):
     return result.closest(truth), result.counts
 
 
-def monte_carlo(views, truth, noise, draws, rng, method="p5"):
+def monte_carlo(views, truth, noise, draws, rng, method=DEFAULT_METHOD):
     """Closest invariants (draws, 3) and real-solution counts (draws,) under +-``noise`` px.
 
     All draws are solved at once by :func:`sixpoint.solve_three_views_batch`; degenerate

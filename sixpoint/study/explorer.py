@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 
@@ -12,7 +14,19 @@ from .rig import load_rig_parameters, nine_view_rig
 from ..simulation import project
 from ..solve import solve_three_views
 
-__all__ = ["explore"]
+__all__ = ["Exploration", "explore"]
+
+
+@dataclass(frozen=True)
+class Exploration:
+    """What :func:`explore` shows: ``solutions`` (DataFrame of the real solutions of one noisy
+    draw), ``first_order_sd`` (3,) at the exact views, ``monte_carlo`` (DataFrame of the closest
+    solution per draw, or None) and ``figure`` (or None)."""
+
+    solutions: pd.DataFrame
+    first_order_sd: np.ndarray
+    monte_carlo: pd.DataFrame | None
+    figure: object | None
 
 
 def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, focal_px=None,
@@ -34,16 +48,13 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
 
     Returns
     -------
-    dict
-        ``solutions`` (DataFrame of the real solutions of one noisy draw), ``first_order_sd``
-        (3,) at the exact views, ``monte_carlo`` (DataFrame of the closest solution per draw,
-        or None), ``figure`` (or None).
+    Exploration
 
     Examples
     --------
     >>> out = explore(noise=0.5, triplet=(4, 5, 6), plot=False)
-    >>> sorted(out)
-    ['figure', 'first_order_sd', 'monte_carlo', 'solutions']
+    >>> out.first_order_sd.shape, out.figure is None
+    ((3,), True)
     """
     if protocol not in ("paper", "monte-carlo"):
         raise ValueError(f"`protocol` must be 'paper' or 'monte-carlo', got {protocol!r}")
@@ -81,5 +92,4 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
         ax.set_xticks([1, 2, 3], names)
         ax.set_ylabel("computed - truth")
         ax.legend(fontsize=7)
-    return {"solutions": solutions, "first_order_sd": predicted, "monte_carlo": monte_carlo,
-            "figure": figure}
+    return Exploration(solutions, predicted, monte_carlo, figure)

@@ -9,7 +9,7 @@ from .._validation import DegenerateConfigurationError
 from ..invariants import space_invariants
 from ..self_calibration import self_calibrate
 from ..simulation import random_problem
-from ..solve import solve_three_views
+from ..solve import closest_solution, solve_three_views
 
 __all__ = ["noise_study"]
 
@@ -33,12 +33,11 @@ def noise_study(levels=(0.0, 0.1, 0.5, 1.0), problems=100, rng=0):
             views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
             truth = np.array(space_invariants(problem.points))
             try:
-                solution = min(solve_three_views(views),
-                               key=lambda s: np.linalg.norm(s.invariants - truth))
+                solution = closest_solution(solve_three_views(views), truth)
             except ValueError:
                 continue
             try:
-                focal = self_calibrate(solution.cameras, (256, 256))["focal"]
+                focal = self_calibrate(solution.cameras, (256, 256)).focal
             except DegenerateConfigurationError:
                 focal = np.inf                       # counted as a failure
             errors.append(abs(focal - 800) / 800)
