@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 
-.PHONY: setup reproduce test test-notebooks benchmark clean execute/%
+.PHONY: setup reproduce test test-notebooks benchmark lock clean execute/%
 
 setup: $(STAMP)
 
@@ -56,6 +56,16 @@ benchmark: $(STAMP)
 	$(PY) -m sixpoint.benchmarks.accuracy
 	$(PY) -m sixpoint.benchmarks.speed
 	$(PY) -m sixpoint.benchmarks.profile_kernel
+
+# environment.txt is the pinned lock of pyproject.toml's declarations (the package, its study,
+# notebooks, derive and test extras): `make lock` resolves them afresh in a scratch venv.
+lock:
+	rm -rf .lock-venv && $(PYTHON) -m venv .lock-venv
+	.lock-venv/bin/python -m pip install --quiet --disable-pip-version-check "setuptools>=77" wheel
+	.lock-venv/bin/python -m pip install --quiet --disable-pip-version-check ".[test]"
+	{ echo "# Pinned requirements for sixpoint: the lock of pyproject.toml's declarations. Regenerate with: make lock"; \
+	  .lock-venv/bin/python -m pip freeze --all --exclude sixpoint --exclude pip; } > environment.txt
+	rm -rf .lock-venv
 
 clean:
 	rm -rf $(VENV)

@@ -231,20 +231,21 @@ def _kernel(p5, p6, inverse, bad, method, complex_roots):
             "inverse": inverse}
 
 
-def _image_distance(projected, image):
-    """Distance (...) between homogeneous image points (3, ...) and Euclidean ones (2, ...);
-    the modulus of the complex distance for complex points; NaN or inf where the projection
-    vanishes or is not finite."""
-    du = projected[0] / projected[2] - image[0]
-    dv = projected[1] / projected[2] - image[1]
+def _squared_image_distance(projected, image):
+    """Squared distance (...) between homogeneous image points (3 arrays) and Euclidean ones
+    (2, ...); of the modulus for complex points; NaN or inf where the projection vanishes."""
+    reciprocal = 1 / projected[2]
+    du = projected[0] * reciprocal - image[0]
+    dv = projected[1] * reciprocal - image[1]
     if np.iscomplexobj(du):
         du, dv = np.abs(du), np.abs(dv)
-    return np.sqrt(du * du + dv * dv)
+    return du * du + dv * dv
 
 
 def _apply(matrix, vector):
-    """``matrix @ vector`` for (3, 3, ...) and (3, ...) arrays, broadcasting the batch axes."""
-    return np.stack([sum_first([matrix[i, m] * vector[m] for m in range(3)]) for i in range(3)])
+    """``matrix @ vector`` for (3, 3, ...) and 3 arrays, as 3 arrays (batch axes broadcast)."""
+    return [matrix[i, 0] * vector[0] + matrix[i, 1] * vector[1] + matrix[i, 2] * vector[2]
+            for i in range(3)]
 
 
 def reprojection_residuals(points, p5, p6, inverse, image):
@@ -267,17 +268,27 @@ def reprojection_residuals(points, p5, p6, inverse, image):
     >>> residual.shape, bool(residual.max() < 1e-9)
     ((3, 1), True)
     """
-    points = points[:, :, None]                                       # (4, R, 1, ...)
-    p5, p6, inverse = p5[:, None], p6[:, None], inverse[:, :, None]   # (3, 1, V, ...)
+    X, Y, Z, T = (points[k][:, None] for k in range(4))             # (R, 1, ...)
+    u5, v5, w5 = (p5[m][None] for m in range(3))                     # (1, V, ...)
+    u6, v6, w6 = (p6[m][None] for m in range(3))
+    inverse = inverse[:, :, None]                                    # (3, 3, 1, V, ...)
     with np.errstate(all="ignore"):
-        diagonal = p5 * camera_scale(points, p5, p6) - 1              # C's c_mm, (3, R, V, ...)
-        fourth = _image_distance(sum_first([inverse[:, m] for m in range(3)]), image[3])
-        worst = np.maximum(_image_distance(_apply(inverse, diagonal + 1), image[4]),
-                           _image_distance(_apply(inverse, diagonal * points[:3] + points[3]),
-                                           image[5]))
+        # k of Sec. V-A (camera_scale): the least-squares (k s + g) x p6 = 0, s = xyz p5
+        s0, s1, s2 = X * u5, Y * v5, Z * w5
+        g0, g1, g2 = T - X, T - Y, T - Z
+        a0, a1, a2 = s1 * w6 - s2 * v6, s2 * u6 - s0 * w6, s0 * v6 - s1 * u6
+        b0, b1, b2 = g1 * w6 - g2 * v6, g2 * u6 - g0 * w6, g0 * v6 - g1 * u6
+        k = -(a0 * b0 + a1 * b1 + a2 * b2) / (a0 * a0 + a1 * a1 + a2 * a2)
+        diagonal = [u5 * k - 1, v5 * k - 1, w5 * k - 1]             # C's c_mm, (R, V, ...)
+        fourth = _squared_image_distance(
+            [inverse[i, 0] + inverse[i, 1] + inverse[i, 2] for i in range(3)], image[3])
+        worst = np.maximum(
+            _squared_image_distance(_apply(inverse, [c + 1 for c in diagonal]), image[4]),
+            _squared_image_distance(_apply(inverse, [diagonal[0] * X + T, diagonal[1] * Y + T,
+                                                     diagonal[2] * Z + T]), image[5]))
         worst = np.maximum(worst, fourth)
         worst[diagonal[0] * diagonal[1] * diagonal[2] == 0] = np.inf   # a vanishing column
-        worst = np.max(worst, axis=1)                                  # over the views
+        worst = np.sqrt(np.max(worst, axis=1))                         # over the views
     return np.where(np.isnan(worst), np.inf, worst)
 
 

@@ -94,8 +94,7 @@ class TestBundleAdjust:
     @pytest.mark.parametrize("loss", ["linear", "huber", "soft_l1"])
     def test_reaches_scipy_minimum(self, loss):
         """The reference: SciPy's least_squares (trf, dense) on all camera and point entries,
-        from the same start; holding a fixed gauge alone stopped short of it (2908.14 against
-        2901.10 for the linear loss), re-choosing the gauge after convergence does not."""
+        from the same start (one fixed gauge alone can stop short of it)."""
         from scipy.optimize import least_squares
         _, tracks = noisy_problem(6, outliers=3, noise=0.5)
         found = ransac_three_views(tracks, threshold=2.0, rng=0)

@@ -48,7 +48,8 @@ class TestTables:
         a = experiments.monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=5)
         b = experiments.monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=5)
         assert a.equals(b)
-        assert 0 <= a.loc[0, "unique_share"] <= 1
+        other = experiments.monte_carlo_table((4, 5, 6), levels=(1.0,), draws=20, rng=6)
+        assert not a.equals(other)                  # the seed, not the clock, sets the draws
 
 
 class TestPaperTables:

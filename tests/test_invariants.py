@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 
 from sixpoint import (DegenerateConfigurationError, image_invariants, plane_collineation,
                       relation_residual, space_collineation, space_invariants)
@@ -50,8 +50,7 @@ class TestImageInvariants:
         x = rng.uniform(-1, 1, (6, 2))
         H = random_collineation(rng, 3)
         y = np.c_[x, np.ones(6)] @ H.T
-        if np.min(np.abs(y[:, 2])) < 0.05 * np.abs(y).max():
-            return
+        assume(np.min(np.abs(y[:, 2])) >= 0.05 * np.abs(y).max())   # no point near infinity
         np.testing.assert_allclose(image_invariants(y), image_invariants(x), atol=1e-8)
 
     def test_plane_collineation_maps_basis(self, rng):

@@ -86,3 +86,25 @@ def test_study_data_is_read_through_importlib_resources():
     from sixpoint.study.rig import DATA_DIR
     assert DATA_DIR == files("sixpoint.study.data")
     assert (DATA_DIR / "six_points.csv").is_file()
+
+
+def test_the_lock_pins_every_declared_dependency():
+    """environment.txt (``make lock``) pins each direct dependency that pyproject.toml declares,
+    at a version its declaration admits."""
+    import re
+    import tomllib
+    from packaging.requirements import Requirement
+    root = PACKAGE.parent
+    project = tomllib.loads((root / "pyproject.toml").read_text())["project"]
+    declared = [Requirement(r) for r in project["dependencies"]]
+    declared += [Requirement(r) for extra in project["optional-dependencies"].values()
+                 for r in extra if not r.startswith("sixpoint")]
+    pins = {}
+    for line in (root / "environment.txt").read_text().splitlines():
+        if line and not line.startswith("#"):
+            name, version = line.split("==")
+            pins[re.sub(r"[-_.]+", "-", name).lower()] = version
+    for requirement in declared:
+        name = re.sub(r"[-_.]+", "-", requirement.name).lower()
+        assert name in pins, f"{requirement.name} is declared but not pinned"
+        assert requirement.specifier.contains(pins[name]), (requirement, pins[name])

@@ -27,12 +27,26 @@ def test_first_cell_records_versions(path):
     assert "version_record()" in "".join(cells[0]["source"])
 
 
+#: A code cell longer than this belongs in the package (long lines count too).
+MAX_LINES, MAX_CHARACTERS = 15, 700
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
 def test_cells_are_thin(path):
     for c in json.loads(path.read_text())["cells"]:
         if c["cell_type"] == "code":
-            lines = "".join(c["source"]).splitlines()
-            assert len(lines) <= 15, f"a {len(lines)}-line cell belongs in the package"
+            source = "".join(c["source"])
+            assert len(source.splitlines()) <= MAX_LINES, f"a long cell belongs in the package:\n{source}"
+            assert len(source) <= MAX_CHARACTERS, f"a long cell belongs in the package:\n{source}"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_figures_are_shown_not_only_saved(path):
+    cells = [c for c in json.loads(path.read_text())["cells"] if c["cell_type"] == "code"]
+    for c in cells:
+        if "save_figure(" in "".join(c["source"]):
+            assert any("image/png" in o.get("data", {}) for o in c["outputs"]), \
+                "".join(c["source"])
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)

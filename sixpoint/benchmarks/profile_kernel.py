@@ -1,4 +1,4 @@
-"""Where the batch solver's time goes (issue: speed): the marginal cost of each kernel stage.
+"""Where the batch solver's time goes: the marginal cost of each kernel stage.
 
 Each stage in turn is replaced by a stand-in that returns its result for the chunk without
 computing it (the first call's result, cached by input shape), and the drop in time per solve is
@@ -11,19 +11,14 @@ line-level view came from line_profiler, which is not a dependency of the projec
     python -m sixpoint.benchmarks.profile_kernel [--problems 100000]
 """
 
-import os
+import argparse
+import time
 
-for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_name] = "1"
-
-import argparse  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-
-import sixpoint.batch as batch  # noqa: E402
-import sixpoint.kernel as kernel  # noqa: E402
-from sixpoint.routes import p5_pencil  # noqa: E402
-from sixpoint.benchmarks.speed import generic_views  # noqa: E402
+import sixpoint.batch as batch
+import sixpoint.kernel as kernel
+from sixpoint.benchmarks import ONE_CORE, restart_with
+from sixpoint.benchmarks.speed import generic_views
+from sixpoint.routes import p5_pencil
 
 STAGES = [  # (name, module, attribute)
     ("kernel_layout", batch, "kernel_layout"),
@@ -89,8 +84,6 @@ def main(argv=None):
 ALLOCATOR = "glibc.malloc.mmap_threshold=100000000:glibc.malloc.trim_threshold=1000000000"
 
 if __name__ == "__main__":
-    if os.environ.get("GLIBC_TUNABLES") != ALLOCATOR:      # read by glibc at start-up only
-        os.environ["GLIBC_TUNABLES"] = ALLOCATOR
-        os.execv(sys.executable, [sys.executable, "-m", __spec__.name] + sys.argv[1:])
+    restart_with(__spec__.name, {**ONE_CORE, "GLIBC_TUNABLES": ALLOCATOR})
     print(f"GLIBC_TUNABLES={ALLOCATOR}")
     main()

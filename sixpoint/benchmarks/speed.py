@@ -1,6 +1,6 @@
-"""Speed of the six-point solver against a peer measured in the same run (issue: speed).
+"""Speed of the six-point solver against a peer measured in the same run.
 
-One core (thread counts pinned to 1 before numpy loads).  Prints microseconds per solve for
+One core (the script restarts itself with the thread counts pinned to 1).  Prints microseconds per solve for
 the scalar call and for the batch solver at N = 10^3 .. 10^6, the peer -- OpenCV's
 ``findFundamentalMat(..., cv2.FM_7POINT)`` per call on seven points, the two-view minimal
 solver -- and the ratios, plus the peak memory per problem of the batch (tracemalloc).  Each time is
@@ -10,19 +10,15 @@ second warm), so that both see the machine in the same state, and its best run i
     python -m sixpoint.benchmarks.speed [--max-n 1000000] [--repeat 5]
 """
 
-import os
+import argparse
+import time
+import tracemalloc
 
-for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS"):
-    os.environ[_name] = "1"
+import numpy as np
 
-import argparse  # noqa: E402
-import time  # noqa: E402
-import tracemalloc  # noqa: E402
-
-import numpy as np  # noqa: E402
-
-from sixpoint import solve_three_views, solve_three_views_batch  # noqa: E402
-from sixpoint.simulation import random_problem  # noqa: E402
+from sixpoint import solve_three_views, solve_three_views_batch
+from sixpoint.benchmarks import ONE_CORE, restart_with
+from sixpoint.simulation import random_problem
 
 
 def best_time(function, repeat):
@@ -105,4 +101,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
+    restart_with(__spec__.name, ONE_CORE)
     main()

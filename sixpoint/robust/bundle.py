@@ -3,21 +3,18 @@
 Minimises the reprojection error (px) over all cameras and points by Levenberg-Marquardt with the
 analytic Jacobian, the points eliminated from the normal equations one by one (the Schur
 complement, as in Triggs et al., *Bundle adjustment -- a modern synthesis*, 2000), so that a step
-costs O(n); the robust losses of :func:`scipy.optimize.least_squares` by reweighting.  (SciPy's
-own sparse ``trf`` solver was tried first: on the real sequences it stopped at 500 evaluations,
-short of the minimum this finds.)
+costs O(n); the robust losses of :func:`scipy.optimize.least_squares` by reweighting.
 
 The projective gauge (15 degrees of freedom) is fixed explicitly: the frame is changed so that
 camera 1 is ``[I | 0]`` and held; camera 2 has five entries held (the row of its largest
 fourth-column entry and one entry of another row: scale, and the four-parameter family
 ``H = [[I, 0], [v^T, l]]`` that keeps camera 1 at ``[I | 0]``); camera 3 has its largest entry
-held (scale); each point has its largest coordinate held (scale).  In one fixed gauge the
-adjustment can stop short of the minimum (on a synthetic test with outliers at cost 2908.14, where
-SciPy's ``least_squares`` on all entries reaches 2901.10), so after each convergence the gauge is
-chosen afresh at the current estimate and the adjustment resumed, until a restart no longer lowers
-the cost.  The image coordinates are normalised first (centroid 0 per view, one common scale,
-Hartley's conditioning), which leaves the minima where they are: on Model House the adjustment
-then converges in 925 evaluations, where in pixels it was still moving after 5000.
+held (scale); each point has its largest coordinate held (scale).  One fixed gauge can stop
+short of the minimum, so after each convergence the gauge is chosen afresh at the current
+estimate and the adjustment resumed until a restart no longer lowers the cost (the tests compare
+the end cost with SciPy's ``least_squares`` on all entries).  The image coordinates are
+normalised first (centroid 0 per view, one common scale, Hartley's conditioning), which leaves
+the minima where they are and conditions the steps.
 """
 
 from __future__ import annotations

@@ -242,8 +242,8 @@ def compatibility(reading, draws=300, rng=0, views=None) -> dict:
     Examples
     --------
     >>> c = compatibility("independent_fresh", draws=20)
-    >>> sorted(c)[:3], 0 <= c["p_linearity"] <= 1
-    (['geomean_ratio', 'p_linearity', 'p_table_one_offset'], True)
+    >>> sorted(c)
+    ['geomean_ratio', 'p_linearity', 'p_table_one_offset', 'p_table_one_spread', 'p_table_two']
     """
     out = realisations(reading, draws, rng, views)
     simulated = statistics(_simulated_tables(out), ground_truth())

@@ -24,7 +24,7 @@ from ..invariants import image_invariants, relation_residual, space_invariants
 from ..reconstruction import reconstruct, reprojection_errors
 from ..solve import solve_three_views
 
-__all__ = ["conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
+__all__ = ["best_reconstruction", "conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
            "simulated_sequence",
            "reconstruction_study", "epipolar_study", "model_check"]
 
@@ -294,3 +294,23 @@ def simulated_sequence(n_points=200, noise=0.5, rng=0, distance=6.0):
     views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
     matches = np.tile(np.arange(n_points)[:, None], (1, 3))
     return Sequence("simulated", problem.cameras, list(views), matches, problem.points)
+
+
+def best_reconstruction(sequence, views, solutions):
+    """The solution whose cameras reconstruct all of ``sequence``'s tracks in ``views`` with the
+    smallest median reprojection error: the choice among several with the real data.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> from sixpoint.vgg import Sequence
+    >>> problem = random_problem(rng=1, n_points=15)
+    >>> sequence = Sequence("toy", problem.cameras, list(problem.views),
+    ...                     np.tile(np.arange(15)[:, None], (1, 3)), problem.points)
+    >>> best = best_reconstruction(sequence, (0, 1, 2), solve_three_views(problem.views[:, :6]))
+    >>> bool(np.allclose(best.invariants, space_invariants(problem.points[:6]), rtol=1e-6))
+    True
+    """
+    tracks = sequence.tracks(views)
+    return min(solutions, key=lambda s: float(np.median(
+        reprojection_errors(s.cameras, reconstruct(s.cameras, tracks), tracks))))

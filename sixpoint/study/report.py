@@ -67,7 +67,9 @@ def save_table(frame, name: str, digits: int = 6, directory=None):
 
 
 def save_figure(figure, name: str, directory=None) -> None:
-    """Write a matplotlib figure to ``figures/NAME.png`` (fixed metadata, reproducible).
+    """Write a matplotlib figure to ``figures/NAME.png`` (fixed metadata, reproducible) and, in
+    a notebook, show that file; the figure is closed, so that an inline backend does not show it
+    a second time.
 
     Examples
     --------
@@ -78,10 +80,25 @@ def save_figure(figure, name: str, directory=None) -> None:
     >>> [p.name for p in folder.iterdir()]
     ['empty.png']
     """
-    directory = FIGURES_DIR if directory is None else directory
+    import matplotlib.pyplot as plt
+
+    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    figure.savefig(directory / f"{name}.png", dpi=110, bbox_inches="tight",
-                   metadata={"Software": None})
+    path = directory / f"{name}.png"
+    figure.savefig(path, dpi=110, bbox_inches="tight", metadata={"Software": None})
+    plt.close(figure)
+    if _in_notebook():
+        from IPython.display import Image, display
+        display(Image(filename=str(path)))
+
+
+def _in_notebook() -> bool:
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return False
+    shell = get_ipython()
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
 
 
 def tidy_notebook(path) -> bool:

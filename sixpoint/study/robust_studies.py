@@ -1,4 +1,4 @@
-"""Studies of issue "beyond the paper": refined invariants on real data, and choosing among
+"""Studies beyond the paper: refined invariants on real data, and choosing among
 multiple solutions with a seventh point or a fourth view."""
 
 from __future__ import annotations

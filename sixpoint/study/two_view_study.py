@@ -11,10 +11,10 @@ from .._validation import DegenerateConfigurationError
 from ..batch import solve_three_views_batch
 from ..simulation import project
 from ..two_view import invariants_from_fundamental, seven_point_fundamental
-from .experiments import closest_in_batch, ground_truth, paper_points
+from .experiments import closest_in_batch, ground_truth, paper_points, verdict
 from .rig import read_rig
 
-__all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison"]
+__all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison", "comparison_verdict"]
 
 #: The seventh point of the two-view route (cm), inside the six points' volume.
 EXTRA_POINT = np.array([5.0, 9.0, 5.0])
@@ -101,3 +101,30 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
         record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
         records.append(record)
     return pd.DataFrame.from_records(records)
+
+
+def comparison_verdict(comparison) -> str:
+    """The verdict on "three views are more accurate than Sturm's two" from
+    :func:`two_view_comparison`: holds at a level when three views win more than half the
+    paired draws with a sign-test p below 0.01; "holds only if" the noise is above the first
+    such level when every larger level holds too.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> c = pd.DataFrame({"noise": [0.5, 3.5], "three_views_win_share": [0.4, 0.7],
+    ...                   "sign_test_p": [0.02, 1e-6]})
+    >>> comparison_verdict(c)[:77]
+    "Three views are more accurate than Sturm's two views: holds only if the noise"
+    """
+    better = ((comparison["three_views_win_share"] > 0.5)
+              & (comparison["sign_test_p"] < 0.01)).to_numpy()
+    tail = better.any() and better[np.argmax(better):].all()
+    condition = (f"the noise is at least +-{comparison['noise'][np.argmax(better)]} px"
+                 if tail else None)
+    levels = [(k, round(w, 3), float(f"{p:.1e}")) for k, w, p in
+              zip(comparison["noise"], comparison["three_views_win_share"],
+                  comparison["sign_test_p"])]
+    return verdict(bool(better.all()), "Three views are more accurate than Sturm's two views",
+                   "paired share of draws won by three views (sign-test p) per noise level: "
+                   + str(levels), condition)
