@@ -7,6 +7,12 @@ solver -- and the ratios, plus the peak memory per problem of the batch (tracema
 the best of ``--repeat`` runs; the peer's runs alternate with the batch's (two calls each, the
 second warm), so that both see the machine in the same state, and its best run is the one compared.
 
+At N <= 10^4 the time per solve is higher: a few hundred numpy calls per chunk, and the page
+faults of freshly mapped temporaries (glibc returns freed memory to the system between calls;
+``GLIBC_TUNABLES=glibc.malloc.mmap_threshold=100000000:glibc.malloc.trim_threshold=1000000000``
+keeps it, as ``profile_kernel`` does).  Times vary by about 10 % between runs on a quiet host, and
+much more on a shared one: compare ratios from one run, not times from two.
+
     python -m sixpoint.benchmarks.speed [--max-n 1000000] [--repeat 5]
 """
 
