@@ -7,6 +7,8 @@ the certified real solutions, sorted by ``alpha`` and padded to three.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -98,6 +100,14 @@ class BatchSolutions:
         return np.where((self.counts > 0)[:, None], closest, np.nan)
 
 
+def _threads(workers) -> int:
+    """The number of threads for ``workers`` (a positive int, or -1 for every core)."""
+    if isinstance(workers, (bool, np.bool_)) or not isinstance(workers, (int, np.integer)) \
+            or not (workers >= 1 or workers == -1):
+        raise ValueError(f"`workers` must be a positive integer or -1 (every core), got {workers!r}")
+    return os.cpu_count() or 1 if workers == -1 else int(workers)
+
+
 def _solve_chunk(views: np.ndarray, method: str, return_cameras: bool):
     usable = np.all(np.isfinite(views), axis=(1, 2, 3))                  # (n,)
     if views.shape[-1] == 3:
@@ -148,7 +158,7 @@ def _collect(result, usable, return_cameras):
 
 
 def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
-                            return_cameras: bool = False) -> BatchSolutions:
+                            return_cameras: bool = False, workers: int = 1) -> BatchSolutions:
     """Solve N six-point three-view problems at once (vectorised numpy).
 
     Same solutions as :func:`sixpoint.solve_three_views` (to rounding), but degenerate problems
@@ -162,6 +172,10 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
         The solver route, as in :func:`sixpoint.solve_three_views`.
     return_cameras : bool
         Also return the cameras of every solution.
+    workers : int
+        Threads solving chunks of :data:`CHUNK` problems at once (numpy releases the GIL in
+        its loops); -1 uses every core, as in :mod:`scipy.fft`.  The results do not depend on
+        it.
 
     Returns
     -------
@@ -170,7 +184,8 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
     Raises
     ------
     ValueError
-        ``views`` is not of shape (N, 3, 6, 2|3), or an unknown ``method``.
+        ``views`` is not of shape (N, 3, 6, 2|3), an unknown ``method``, or ``workers`` neither
+        a positive integer nor -1.
     TypeError
         Non-numeric input.
 
@@ -193,9 +208,16 @@ def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
     array = _as_real_array(views, "views", allow_nonfinite=True, copy=False)
     if array.ndim != 4 or array.shape[1:3] != (3, 6) or array.shape[3] not in (2, 3):
         raise ValueError(f"`views` must have shape (N, 3, 6, 2) or (N, 3, 6, 3), got {array.shape}")
+    threads = _threads(workers)
     bounds = np.linspace(0, len(array), -(-len(array) // CHUNK) + 1).round().astype(int)
-    parts = [_solve_chunk(array[start:stop], method, return_cameras)
-             for start, stop in zip(bounds[:-1], bounds[1:])] or [
+    chunks = [array[start:stop] for start, stop in zip(bounds[:-1], bounds[1:])]
+    if threads > 1 and len(chunks) > 1:
+        with ThreadPoolExecutor(min(threads, len(chunks))) as pool:
+            parts = list(pool.map(lambda chunk: _solve_chunk(chunk, method, return_cameras),
+                                  chunks))
+    else:
+        parts = [_solve_chunk(chunk, method, return_cameras) for chunk in chunks]
+    parts = parts or [
         (np.empty((0, 3, 3)), np.empty(0, int), np.empty(0, bool), np.empty((0, 3)),
          np.empty((0, 3, 4)), np.empty((0, 3, 3, 3, 4)) if return_cameras else None)]
     invariants, counts, degenerate, residuals, points, cameras = (

@@ -224,19 +224,25 @@ def _solve(args) -> int:
     except ValueError as exc:            # e.g. an all-zero homogeneous point
         raise InputError(f"{args.file}: {exc}") from None
     if args.json:
+        def number(value):                  # JSON has no infinity: null for a point at infinity
+            return float(value) if np.isfinite(value) else None
         print(json.dumps({
             "file": str(args.file), "method": args.method, "count": len(solutions),
             "unique": len(solutions) == 1,
-            "solutions": [{"alpha": s.invariants[0], "beta": s.invariants[1],
-                           "gamma": s.invariants[2],
+            "solutions": [{"alpha": number(s.invariants[0]), "beta": number(s.invariants[1]),
+                           "gamma": number(s.invariants[2]), "point": s.point.tolist(),
+                           "residual_px": s.residual,
                            **({"cameras": s.cameras.tolist()} if args.cameras else {})}
-                          for s in solutions]}, indent=2))
+                          for s in solutions]}, indent=2, allow_nan=False))
         return 0
     print(f"{args.file}: {len(solutions)} real solution{'s' if len(solutions) != 1 else ''}"
           + (" (unique)" if len(solutions) == 1 else "") + f", method {args.method}")
     for k, s in enumerate(solutions, start=1):
         alpha, beta, gamma = s.invariants
         print(f"  solution {k}: alpha = {alpha:.9g}  beta = {beta:.9g}  gamma = {gamma:.9g}")
+        if args.points:
+            print("    point (X, Y, Z, T) = (" + ", ".join(f"{x:.9g}" for x in s.point)
+                  + f"), reprojection residual {s.residual:.1e} px")
         if args.cameras:
             for j, camera in enumerate(s.cameras, start=1):
                 print(f"    camera {j}:")
@@ -263,6 +269,8 @@ def build_parser(extensions=()) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter, description=FORMATS)
     solve.add_argument("file", help="JSON or CSV file, or - for standard input")
     solve.add_argument("--cameras", action="store_true", help="also print the camera matrices")
+    solve.add_argument("--points", action="store_true",
+                       help="also print each solution's point (X, Y, Z, T) and residual")
     solve.add_argument("--json", action="store_true", help="machine-readable output")
     solve.add_argument("--method", choices=sorted(ROUTES), default=DEFAULT_METHOD,
                        help=f"solver route (default {DEFAULT_METHOD})")

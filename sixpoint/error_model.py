@@ -4,28 +4,31 @@ coordinates, propagated for uniform noise.
 For noise uniform in [-k, k] on every coordinate (variance ``k^2 / 3``), the covariance of a
 solution's ``(alpha, beta, gamma)`` is ``J J^T k^2 / 3`` to first order, with ``J`` (3, 36) the
 derivative of the solution at the given views.  ``J`` is taken by central differences,
-following the root closest to the reference solution.
+following the root closest to the reference solution, all perturbed problems in one batch call.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .solve import closest_solution, solve_three_views
+from ._validation import DegenerateConfigurationError
+from .batch import solve_three_views_batch
 from .routes import DEFAULT_METHOD
 
 __all__ = ["invariant_jacobian", "first_order_covariance", "first_order_sd"]
 
 
-def _follow(views, reference, method):
-    solutions = solve_three_views(views, method=method)
-    return closest_solution(solutions, reference).invariants
-
-
 def invariant_jacobian(views, invariants, step=1e-5, method=DEFAULT_METHOD) -> np.ndarray:
     """``d(alpha, beta, gamma) / d(image coordinates)``, shape (3, 36), for views (3, 6, 2).
 
-    ``invariants`` (3,) picks the solution to differentiate (the closest root is followed).
+    Central differences: the 72 perturbed problems are solved in one batch call
+    (:func:`sixpoint.solve_three_views_batch`), and ``invariants`` (3,) picks the solution to
+    differentiate (the closest root of each perturbed problem is followed).
+
+    Raises
+    ------
+    DegenerateConfigurationError
+        A perturbed problem has no solution (the views are at a degenerate configuration).
 
     Examples
     --------
@@ -37,14 +40,17 @@ def invariant_jacobian(views, invariants, step=1e-5, method=DEFAULT_METHOD) -> n
     """
     views = np.asarray(views, dtype=float)
     reference = np.asarray(invariants, dtype=float)
-    jacobian = np.empty((3, views.size))
-    for k in range(views.size):
-        delta = np.zeros(views.size)
-        delta[k] = step
-        delta = delta.reshape(views.shape)
-        jacobian[:, k] = (_follow(views + delta, reference, method)
-                          - _follow(views - delta, reference, method)) / (2 * step)
-    return jacobian
+    size = views.size
+    deltas = np.zeros((size, 2, size))
+    deltas[np.arange(size), 0, np.arange(size)] = step
+    deltas[np.arange(size), 1, np.arange(size)] = -step
+    perturbed = views[None] + deltas.reshape((2 * size,) + views.shape)
+    closest = solve_three_views_batch(perturbed, method=method).closest(reference)
+    if np.isnan(closest).any():
+        raise DegenerateConfigurationError(
+            "`views`: a perturbed problem has no solution; the Jacobian is not defined here")
+    closest = closest.reshape(size, 2, 3)
+    return ((closest[:, 0] - closest[:, 1]) / (2 * step)).T
 
 
 def first_order_covariance(views, invariants, noise, method=DEFAULT_METHOD) -> np.ndarray:

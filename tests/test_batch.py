@@ -105,3 +105,20 @@ def test_chunks_do_not_change_results(monkeypatch):
     chunked = solve_three_views_batch(views)
     np.testing.assert_array_equal(whole.counts, chunked.counts)
     np.testing.assert_allclose(whole.invariants, chunked.invariants, equal_nan=True)
+
+
+@pytest.mark.parametrize("workers", [2, -1])
+def test_workers_give_identical_results(monkeypatch, workers):
+    import sixpoint.batch as batch
+    monkeypatch.setattr(batch, "CHUNK", 16)                  # several chunks for the threads
+    views = batch_of(range(100), 0.5)
+    one = solve_three_views_batch(views, return_cameras=True)
+    many = solve_three_views_batch(views, return_cameras=True, workers=workers)
+    for field in ("invariants", "counts", "degenerate", "residuals", "points", "cameras"):
+        np.testing.assert_array_equal(getattr(one, field), getattr(many, field))
+
+
+@pytest.mark.parametrize("workers", [0, -2, 1.5, True, "2"])
+def test_bad_workers(workers):
+    with pytest.raises(ValueError, match="`workers`"):
+        solve_three_views_batch(batch_of([0]), workers=workers)

@@ -13,10 +13,11 @@ def test_accuracy_prints_both_routes(capsys):
 
 def test_speed_prints_peer_scalar_and_batch(capsys):
     pytest.importorskip("cv2")
-    speed.main(["--max-n", "1000", "--repeat", "1"])
+    speed.main(["--max-n", "1000", "--repeat", "1", "--scaling-n", "20000"])
     out = capsys.readouterr().out
     assert "OpenCV FM_7POINT (peer)" in out and "solve_three_views (scalar)" in out
     assert "| solve_three_views_batch | 1000 |" in out
+    assert "results identical: True" in out and "| speed-up |" in out
 
 
 def test_profile_restores_the_kernel(capsys):

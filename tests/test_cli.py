@@ -111,3 +111,32 @@ def test_the_program_has_both_layers_commands():
     out = subprocess.run([sys.executable, "-m", "sixpoint", "--help"], capture_output=True,
                          text=True, check=True).stdout
     assert "solve" in out and "reproduce" in out
+
+
+def test_points_and_residuals(capsys):
+    code, out, _ = run(capsys, "solve", EXAMPLES / "paper_points_views123.json", "--points")
+    assert code == 0 and out.count("point (X, Y, Z, T) = (") == 3
+    residuals = [float(line.split("residual ")[1].split()[0]) for line in out.splitlines()
+                 if "residual" in line]
+    assert len(residuals) == 3 and max(residuals) < 1e-8
+
+
+def test_json_of_a_point_at_infinity_is_valid_json(capsys, tmp_path):
+    from sixpoint.simulation import degenerate_problem
+    views = degenerate_problem("on_plane", (1, 2, 3), rng=0).views
+    path = tmp_path / "infinite.json"
+    path.write_text(json.dumps({"views": views.tolist()}))
+    code, out, _ = run(capsys, "solve", path, "--json")
+    document = json.loads(out)                  # strict JSON: no Infinity
+    assert code == 0 and any(s["alpha"] is None and s["point"][3] == 0
+                             for s in document["solutions"])
+
+
+def test_reproduce_shows_the_table(capsys, tmp_path):
+    from sixpoint.study.commands import add_reproduce
+    code = cli.main(["reproduce", "--table", "III", "--out", str(tmp_path)],
+                    extensions=[add_reproduce])
+    out, _ = capsys.readouterr()
+    lines = out.splitlines()
+    shown = lines[lines.index(f"wrote {tmp_path / 'table3_ours.md'}") + 1]
+    assert code == 0 and shown.startswith("  |") and "noise" in shown

@@ -87,3 +87,23 @@ def test_first_order_model_matches_monte_carlo():
 def test_six_points_file_is_the_papers():
     from conftest import PAPER_POINTS
     np.testing.assert_array_equal(experiments.paper_points(), PAPER_POINTS)
+
+
+def test_batched_jacobian_agrees_with_scalar_central_differences():
+    """The error model's Jacobian (72 perturbed problems in one batch call) against the same
+    central differences taken by 72 scalar solves, to 1e-6 relative."""
+    from sixpoint import closest_solution, solve_three_views
+    from sixpoint.error_model import invariant_jacobian
+    views = experiments.exact_views()[:3]
+    truth = experiments.ground_truth()
+    step = 1e-5
+    scalar = np.empty((3, views.size))
+    for k in range(views.size):
+        delta = np.zeros(views.size)
+        delta[k] = step
+        delta = delta.reshape(views.shape)
+        plus = closest_solution(solve_three_views(views + delta), truth).invariants
+        minus = closest_solution(solve_three_views(views - delta), truth).invariants
+        scalar[:, k] = (plus - minus) / (2 * step)
+    batched = invariant_jacobian(views, truth, step=step)
+    np.testing.assert_allclose(batched, scalar, rtol=1e-6, atol=1e-6 * np.abs(scalar).max())

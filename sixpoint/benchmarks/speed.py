@@ -66,6 +66,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-n", type=int, default=10 ** 6)
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--scaling-n", type=int, default=2 * 10 ** 5)
     args = parser.parse_args(argv)
     try:
         from threadpoolctl import threadpool_info
@@ -104,6 +105,60 @@ def main(argv=None):
         digits = 1 if count == 1 else 3
         print(f"| {name} | {count} | {per_solve:.{digits}f} | {peer.best / per_solve:.3g} "
               f"| {memory} |")
+
+
+    print()
+    print(scaling_and_overheads(args.scaling_n, args.repeat))
+
+
+def scaling_and_overheads(n, repeat):
+    """The batch's thread scaling (``workers``), the cost of ``return_cameras`` and the error
+    model's batched Jacobian against 72 scalar solves, alternated and beside their goals."""
+    from sixpoint import closest_solution
+    from sixpoint.error_model import invariant_jacobian
+
+    views = generic_views(n)
+    one, two = (solve_three_views_batch(views, workers=w) for w in (1, 2))
+    identical = all(np.array_equal(getattr(one, f), getattr(two, f), equal_nan=True)
+                    for f in ("invariants", "counts", "residuals"))
+    timed = {"workers=1": [], "workers=2": [], "cameras": [], "no cameras": []}
+    for _ in range(repeat):
+        timed["workers=1"].append(best_time(lambda: solve_three_views_batch(views), 1))
+        timed["workers=2"].append(best_time(lambda: solve_three_views_batch(views, workers=2), 1))
+        timed["no cameras"].append(best_time(lambda: solve_three_views_batch(views[:10 ** 5]), 1))
+        timed["cameras"].append(best_time(
+            lambda: solve_three_views_batch(views[:10 ** 5], return_cameras=True), 1))
+    problem = random_problem(rng=0)
+    truth = closest_solution(solve_three_views(problem.views), np.zeros(3)).invariants
+
+    def scalar_jacobian(step=1e-5):
+        for k in range(36):
+            delta = np.zeros(36)
+            delta[k] = step
+            for sign in (1, -1):
+                closest_solution(solve_three_views(problem.views + sign * delta.reshape(3, 6, 2)),
+                                 truth)
+    batched, scalar = [], []
+    for _ in range(repeat):
+        batched.append(best_time(lambda: invariant_jacobian(problem.views, truth), 3))
+        scalar.append(best_time(scalar_jacobian, 1))
+    speedup = min(timed["workers=1"]) / min(timed["workers=2"])
+    overhead = min(timed["cameras"]) / min(timed["no cameras"])
+    return "\n".join([
+        "| measure | min | median | goal | met |", "|---|---|---|---|---|",
+        f"| workers=2 / workers=1 speed-up, N = {n} (results identical: {identical}) "
+        f"| {speedup:.2f}x | {np.median(timed['workers=1']) / np.median(timed['workers=2']):.2f}x "
+        f"| >= 1.7x | {'yes' if speedup >= 1.7 else 'no'} |",
+        f"| return_cameras=True / False, N = 10^5 | {overhead:.2f}x "
+        f"| {np.median(timed['cameras']) / np.median(timed['no cameras']):.2f}x | <= 1.5x "
+        f"| {'yes' if overhead <= 1.5 else 'no'} |",
+        f"| error-model Jacobian, batched (ms) | {min(batched) * 1e3:.2f} "
+        f"| {np.median(batched) * 1e3:.2f} | | |",
+        f"| error-model Jacobian, 72 scalar solves (ms) | {min(scalar) * 1e3:.1f} "
+        f"| {np.median(scalar) * 1e3:.1f} | | |",
+        f"| speed-up | {min(scalar) / min(batched):.0f}x "
+        f"| {np.median(scalar) / np.median(batched):.0f}x | >= 20x "
+        f"| {'yes' if min(scalar) / min(batched) >= 20 else 'no'} |"])
 
 
 if __name__ == "__main__":

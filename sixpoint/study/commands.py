@@ -14,6 +14,10 @@ def _reproduce(args) -> int:
     written = reproduce(names, progress=not args.quiet, out=args.out)
     for path in written:
         print(f"wrote {path}")
+        if path.suffix == ".md" and not args.quiet:
+            lines = path.read_text().splitlines()
+            print("\n".join("  " + line for line in lines[:7])
+                  + (f"\n  ... ({len(lines) - 7} more rows)" if len(lines) > 7 else ""))
     if not written:
         print("wrote nothing", file=sys.stderr)
     return 0

@@ -28,7 +28,7 @@ from ..simulation import project
 
 __all__ = ["UNIQUE", "SPURIOUS_TRIPLETS", "VARIANTS_FILE", "object_in_view_radius", "rig_views",
            "fingerprints", "scan", "sensitivity", "variant_parameters", "write_variants",
-           "load_rigs"]
+           "load_rigs", "variant_overrides"]
 
 #: Triplets whose uniqueness the printed tables state: True where every printed value carries
 #: an asterisk (Tables I, II; Table IV's {4,5,6} up to +-3.5 px), False where none does.
@@ -225,8 +225,22 @@ def load_rigs(path=VARIANTS_FILE) -> dict:
     >>> list(rigs), rigs["today"].shape
     (['today', 'in_view', 'fitted'], (9, 6, 2))
     """
+    labels = [load_rig_parameters()["label"], *json.loads(pathlib.Path(path).read_text())]
+    return {label: rig_views(**variant_overrides(label, path)) for label in labels}
+
+
+def variant_overrides(label: str, path=VARIANTS_FILE) -> dict:
+    """The overrides of today's rig parameters that make the labelled rig (``{}`` for today's).
+
+    Examples
+    --------
+    >>> variant_overrides("in_view")
+    {'radius_cm': 107.4}
+    """
     variants = json.loads(pathlib.Path(path).read_text())
-    rigs = {load_rig_parameters()["label"]: rig_views()}
-    for label, overrides in variants.items():
-        rigs[label] = rig_views(**{k: v for k, v in overrides.items() if k != "description"})
-    return rigs
+    if label == load_rig_parameters()["label"]:
+        return {}
+    if label not in variants:
+        raise ValueError(f"`rig` must be one of {[load_rig_parameters()['label'], *variants]}, "
+                         f"got {label!r}")
+    return {k: v for k, v in variants[label].items() if k != "description"}
