@@ -258,3 +258,26 @@ def test_metric_upgrade_recovers_shape():
     ratio = (np.linalg.norm(metric[a] - metric[b], axis=1)
              / np.linalg.norm(problem.points[a] - problem.points[b], axis=1))
     assert np.ptp(ratio) < 1e-6 * ratio.mean()
+
+
+class TestFitThreeViews:
+    def test_recovers_the_inliers_plain_ransac_misses(self):
+        """LO-RANSAC: on noisy tracks with outliers, the final inliers hold every point the true
+        cameras explain, where the minimal model's consensus misses some."""
+        from sixpoint.robust import fit_three_views
+        from sixpoint.robust.ransac import score
+        problem, tracks = noisy_problem(11, n_points=60, noise=0.8, outliers=6)
+        _, truth = score(problem.cameras, tracks, 2.0)
+        plain = ransac_three_views(tracks, threshold=2.0, rng=0)
+        fit = fit_three_views(tracks, threshold=2.0, rng=0)
+        assert (fit.inliers & truth).sum() >= 0.97 * truth.sum()
+        assert (fit.inliers & truth).sum() >= (plain.inliers & truth).sum()
+        assert fit.rms < 1.0 and fit.points.shape == (60, 4) and fit.iterations >= 100
+
+    def test_validates_its_input(self):
+        from sixpoint.robust import fit_three_views
+        _, tracks = noisy_problem(1, n_points=12)
+        with pytest.raises(ValueError, match="`threshold`"):
+            fit_three_views(tracks, threshold=0)
+        with pytest.raises(ValueError, match="at least 6 points"):
+            fit_three_views(tracks[:, :5])

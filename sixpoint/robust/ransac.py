@@ -22,7 +22,7 @@ from ..reconstruction import reconstruct, reprojection_errors
 from ..batch import solve_three_views_batch
 from ..routes import DEFAULT_METHOD
 
-__all__ = ["RansacResult", "ransac_three_views", "required_iterations"]
+__all__ = ["RansacResult", "ransac_three_views", "required_iterations", "score"]
 
 
 @dataclass(frozen=True)
@@ -107,34 +107,58 @@ def ransac_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2
     >>> int(result.inliers.sum()), bool(result.inliers[:8].any())
     (32, False)
     """
+    pixels = _pixels(tracks)
+    best, best_count, needed = None, -1, float(max_iterations)
+    for iteration, sample, candidates in _hypotheses(pixels, np.random.default_rng(rng), method,
+                                                     batch, max_iterations):
+        for cameras in candidates:              # score: every real solution by consensus
+            points, inliers = score(cameras, pixels, threshold)
+            count = int(inliers.sum())
+            if count > best_count:
+                best_count = count
+                best = RansacResult(cameras, points, inliers, np.sort(sample), iteration)
+                needed = required_iterations(count / pixels.shape[1], confidence)
+        if iteration >= min(needed, max_iterations):
+            break
+    if best is None:
+        raise DegenerateConfigurationError("`tracks`: no six-point sample gave a solution")
+    return RansacResult(best.cameras, best.points, best.inliers, best.sample, iteration)
+
+
+def _pixels(tracks) -> np.ndarray:
     views = as_point_stack(tracks, "tracks", (2, 3), min_count=6, views=3)
-    pixels = views[..., :2] / views[..., 2:]
-    n = pixels.shape[1]
-    rng = np.random.default_rng(rng)
-    best = None
-    best_count, iteration, needed = -1, 0, float(max_iterations)
-    while iteration < min(needed, max_iterations):
-        # generate: a batch of samples, solved at once by the batch solver
+    if np.any(np.abs(views[..., 2]) <= 1e-12 * np.abs(views).max(axis=-1)):
+        raise ValueError("`tracks` contains a point at infinity")
+    return views[..., :2] / views[..., 2:]
+
+
+def _hypotheses(pixels, rng, method, batch, max_iterations):
+    """generate: ``(iteration, sample, cameras (R, 3, 3, 4))`` per random six-point sample, the
+    samples solved ``batch`` at a time by the batch solver."""
+    n, iteration = pixels.shape[1], 0
+    while iteration < max_iterations:
         size = int(min(batch, max_iterations - iteration))
         samples = np.array([rng.choice(n, 6, replace=False) for _ in range(size)])
         solved = solve_three_views_batch(pixels[:, samples].transpose(1, 0, 2, 3), method=method,
                                          return_cameras=True)
         for k, sample in enumerate(samples):
             iteration += 1
-            # score: every real solution by the consensus of all points
-            for r in range(solved.counts[k]):
-                cameras = solved.cameras[k, r]
-                with np.errstate(all="ignore"):
-                    points = reconstruct(cameras, pixels)
-                    error = np.nanmax(reprojection_errors(cameras, points, pixels), axis=0)
-                inliers = error < threshold
-                count = int(inliers.sum())
-                if count > best_count:
-                    best_count = count
-                    best = RansacResult(cameras, points, inliers, np.sort(sample), iteration)
-                    needed = required_iterations(count / n, confidence)
-            if iteration >= min(needed, max_iterations):
-                break
-    if best is None:
-        raise DegenerateConfigurationError("`tracks`: no six-point sample gave a solution")
-    return RansacResult(best.cameras, best.points, best.inliers, best.sample, iteration)
+            yield iteration, sample, solved.cameras[k, :solved.counts[k]]
+
+
+def score(cameras, pixels, threshold):
+    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4), and the inliers (n,): the
+    points whose largest reprojection error over the views is below ``threshold`` (px).
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=10)
+    >>> points, inliers = score(problem.cameras, problem.views, 1.0)
+    >>> points.shape, int(inliers.sum())
+    ((10, 4), 10)
+    """
+    with np.errstate(all="ignore"):
+        points = reconstruct(cameras, pixels)
+        error = reprojection_errors(cameras, points, pixels).max(axis=0)
+    return points, error < threshold
