@@ -46,11 +46,8 @@ def real_basis_order(sequence, views, every=20) -> pd.DataFrame:
 
     Examples
     --------
-    >>> from sixpoint.simulation import random_problem
-    >>> from sixpoint.vgg import Sequence
-    >>> problem = random_problem(rng=1, n_points=12)
-    >>> sequence = Sequence("toy", problem.cameras, list(problem.views),
-    ...                     np.tile(np.arange(12)[:, None], (1, 3)), problem.points)
+    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> sequence = simulated_sequence(n_points=12, rng=1)
     >>> real_basis_order(sequence, (0, 1, 2), every=5).columns.tolist()
     ['set', 'default_rel_error', 'best_order_rel_error']
     """

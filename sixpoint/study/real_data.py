@@ -302,15 +302,10 @@ def best_reconstruction(sequence, views, solutions):
 
     Examples
     --------
-    >>> from sixpoint.simulation import random_problem
-    >>> from sixpoint.vgg import Sequence
-    >>> problem = random_problem(rng=1, n_points=15)
-    >>> sequence = Sequence("toy", problem.cameras, list(problem.views),
-    ...                     np.tile(np.arange(15)[:, None], (1, 3)), problem.points)
-    >>> best = best_reconstruction(sequence, (0, 1, 2), solve_three_views(problem.views[:, :6]))
-    >>> bool(np.allclose(best.invariants, space_invariants(problem.points[:6]), rtol=1e-6))
+    >>> sequence = simulated_sequence(n_points=15, noise=0.0, rng=1)
+    >>> six = sequence.tracks((0, 1, 2))[:, :6]
+    >>> best = best_reconstruction(sequence, (0, 1, 2), solve_three_views(six))
+    >>> bool(np.allclose(best.invariants, space_invariants(sequence.points[:6]), rtol=1e-6))
     True
     """
-    tracks = sequence.tracks(views)
-    return min(solutions, key=lambda s: float(np.median(
-        reprojection_errors(s.cameras, reconstruct(s.cameras, tracks), tracks))))
+    return _best_solution(solutions, sequence.tracks(views))[1]

@@ -57,11 +57,8 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
 
     Examples
     --------
-    >>> from sixpoint.vgg import Sequence
-    >>> from sixpoint.simulation import random_problem
-    >>> p = random_problem(rng=0, n_points=30)
-    >>> s = Sequence("toy", p.cameras, list(p.views), np.tile(np.arange(30)[:, None], (1, 3)), p.points)
-    >>> rows = benchmark([(s, (0, 1, 2))], seeds=(0,))
+    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> rows = benchmark([(simulated_sequence(n_points=30, noise=0.0), (0, 1, 2))], seeds=(0,))
     >>> rows[0]["recovered"], rows[0]["met"]
     (1.0, True)
     """
