@@ -120,41 +120,40 @@ def _solve_chunk(views: np.ndarray, method: str, return_cameras: bool):
         return _collect(result, usable, return_cameras)
 
 
-def _sort_roots(key, arrays):
-    """Sort the three roots -- axis 0 of ``key`` (3, n) and of each array (3, ..., n) -- by
-    ``key``, with a three-comparator network (no per-problem sort calls)."""
-    key, arrays = key.copy(), [a.copy() for a in arrays]
+def _root_order(key):
+    """The permutation (3, n) that sorts the three roots, axis 0 of ``key`` (3, n), ascending,
+    by a three-comparator network (no per-problem sort calls; equal keys keep their order)."""
+    key = key.copy()
+    order = np.broadcast_to(np.arange(3)[:, None], key.shape).copy()
     for a, b in ((0, 1), (1, 2), (0, 1)):
         swap = key[b] < key[a]
-        for array in [key] + arrays:   # both sides are built before either is assigned
+        for array in (key, order):     # both sides are built before either is assigned
             array[a], array[b] = (np.where(swap, array[b], array[a]),
                                   np.where(swap, array[a], array[b]))
-    return arrays
+    return order
 
 
 def _collect(result, usable, return_cameras):
     real = result["accepted"] & result["is_real"] & usable               # (3, n)
     point = result["points"].real                                        # (4, 3, n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        key = np.where(real, point[0] / point[3], np.inf)                 # alpha
+    order = _root_order(np.where(np.isnan(key), np.inf, key))
+    real = np.take_along_axis(real, order, axis=0)
+    residual = np.where(real, np.take_along_axis(result["residual"], order, axis=0), np.nan)
+    point = np.take_along_axis(point, order[None], axis=1)
     sign = np.where(largest_entry(point) < 0, -1.0, 1.0)                 # (3, n)
+    cameras = None
+    if return_cameras:           # from the sorted points (a camera depends on its point only)
+        cameras = cameras_from_points(np.where(real, point, 1.0), result["p5"], result["p6"],
+                                      result["inverse"])                 # (3, 4, R, V, n)
+        cameras = np.where(real[:, None], cameras * sign[:, None], np.nan)
+        cameras = np.ascontiguousarray(np.transpose(cameras, (4, 2, 3, 0, 1)))  # (n, R, V, 3, 4)
     point = np.where(real, point * sign, np.nan)
     invariants = invariants_of_points(point)                             # (3, 3, n)
-    residual = np.where(real, result["residual"], np.nan)
-    key = np.where(real, invariants[0], np.inf)
-    key = np.where(np.isnan(key), np.inf, key)
-    roots_first = [np.swapaxes(invariants, 0, 1), real, residual, np.swapaxes(point, 0, 1)]
-    if return_cameras:                                 # (R, 3, 4, V, n), signed like the point
-        cameras = cameras_from_points(np.where(real, point, 1.0), result["p5"], result["p6"],
-                                      result["inverse"])
-        cameras = np.where(real[:, None, None, None], np.moveaxis(cameras, 2, 0)
-                           * sign[:, None, None, None], np.nan)
-        roots_first.append(cameras)
-    invariants, real, residual, point, *cameras = _sort_roots(key, roots_first)
-    if return_cameras:
-        cameras = np.ascontiguousarray(np.transpose(cameras[0], (4, 0, 3, 1, 2)))  # (n,R,V,3,4)
-    return (np.ascontiguousarray(np.transpose(invariants, (2, 0, 1))), real.sum(axis=0),
+    return (np.ascontiguousarray(np.transpose(invariants, (2, 1, 0))), real.sum(axis=0),
             result["degenerate"] | ~usable, np.ascontiguousarray(residual.T),
-            np.ascontiguousarray(np.transpose(point, (2, 0, 1))),
-            cameras if return_cameras else None)
+            np.ascontiguousarray(np.transpose(point, (2, 1, 0))), cameras)
 
 
 def solve_three_views_batch(views, *, method: str = DEFAULT_METHOD,
