@@ -19,7 +19,7 @@ from .._validation import DegenerateConfigurationError
 from ..reconstruction import reconstruct, reprojection_errors
 from ..routes import DEFAULT_METHOD
 from .bundle import bundle_adjust
-from .ransac import _hypotheses, _pixels, required_iterations
+from .ransac import _hypotheses, _pixels, largest_errors, required_iterations
 
 __all__ = ["RobustFit", "fit_three_views"]
 
@@ -57,11 +57,7 @@ class RobustFit:
 
 
 def _errors(cameras, pixels):
-    """The largest reprojection error (n,) of each point over the views, triangulated with
-    ``cameras``; inf where it is not finite."""
-    with np.errstate(all="ignore"):
-        error = reprojection_errors(cameras, reconstruct(cameras, pixels), pixels).max(axis=0)
-    return np.where(np.isfinite(error), error, np.inf)
+    return largest_errors(cameras, pixels)[1]
 
 
 def _adjust(cameras, pixels, chosen, max_nfev):

@@ -22,7 +22,7 @@ from ..reconstruction import reconstruct, reprojection_errors
 from ..batch import solve_three_views_batch
 from ..routes import DEFAULT_METHOD
 
-__all__ = ["RansacResult", "ransac_three_views", "required_iterations", "score"]
+__all__ = ["RansacResult", "ransac_three_views", "required_iterations", "score", "largest_errors"]
 
 
 @dataclass(frozen=True)
@@ -158,7 +158,23 @@ def score(cameras, pixels, threshold):
     >>> points.shape, int(inliers.sum())
     ((10, 4), 10)
     """
+    points, error = largest_errors(cameras, pixels)
+    return points, error < threshold
+
+
+def largest_errors(cameras, pixels):
+    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4), and each one's largest
+    reprojection error (n,) over the views (px); inf where it is not finite.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=10)
+    >>> _, error = largest_errors(problem.cameras, problem.views)
+    >>> bool(error.max() < 1e-9)
+    True
+    """
     with np.errstate(all="ignore"):
         points = reconstruct(cameras, pixels)
         error = reprojection_errors(cameras, points, pixels).max(axis=0)
-    return points, error < threshold
+    return points, np.where(np.isfinite(error), error, np.inf)

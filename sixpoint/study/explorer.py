@@ -92,9 +92,8 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
     if protocol != "paper":
         inv, counts = closest_in_batch(solve_three_views_batch(noisy_draws), truth)
         monte_carlo = pd.DataFrame(inv, columns=["alpha", "beta", "gamma"]).assign(n_real=counts)
-    covariance = None if protocol not in READINGS else READINGS[protocol]
-    predicted = (first_order_sd(exact, truth, noise) if covariance is None else
-                 _reading_sd(exact, truth, noise, protocol))
+    predicted = (_reading_sd(exact, truth, noise, protocol) if protocol in READINGS
+                 else first_order_sd(exact, truth, noise))
     figure = _figure(overrides, index, exact, noisy, solutions, monte_carlo, predicted,
                      truth) if plot else None
     return Exploration(solutions, predicted, monte_carlo, figure)
