@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._small import cross, dot, norm_first, sum_first
+from ._small import norm_first, sum_first
 
 __all__ = ["camera_scale", "paper_camera_scales", "canonical_camera", "pixel_camera"]
 
@@ -40,11 +40,16 @@ def camera_scale(point, p5, p6):
     (3,)
     """
     point, p5, p6 = (np.asarray(v) for v in (point, p5, p6))
-    xyz, t = point[:3], point[3]
-    a = cross(xyz * p5, p6)       # s = xyz * p5
-    b = cross(t - xyz, p6)        # g = t - xyz
+    X, Y, Z, T = point[0], point[1], point[2], point[3]
+    u5, v5, w5 = p5[0], p5[1], p5[2]
+    u6, v6, w6 = p6[0], p6[1], p6[2]
+    # component by component, so that no stacked temporaries are made (the kernel's hot path)
+    s0, s1, s2 = X * u5, Y * v5, Z * w5                               # s = xyz * p5
+    g0, g1, g2 = T - X, T - Y, T - Z                                  # g = t - xyz
+    a0, a1, a2 = s1 * w6 - s2 * v6, s2 * u6 - s0 * w6, s0 * v6 - s1 * u6   # a = s x p6
+    b0, b1, b2 = g1 * w6 - g2 * v6, g2 * u6 - g0 * w6, g0 * v6 - g1 * u6   # b = g x p6
     with np.errstate(divide="ignore", invalid="ignore"):
-        return -dot(a, b) / dot(a, a)
+        return -(a0 * b0 + a1 * b1 + a2 * b2) / (a0 * a0 + a1 * a1 + a2 * a2)
 
 
 def paper_camera_scales(invariants, p5, p6):

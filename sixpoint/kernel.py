@@ -270,15 +270,9 @@ def reprojection_residuals(points, p5, p6, inverse, image):
     """
     X, Y, Z, T = (points[k][:, None] for k in range(4))             # (R, 1, ...)
     u5, v5, w5 = (p5[m][None] for m in range(3))                     # (1, V, ...)
-    u6, v6, w6 = (p6[m][None] for m in range(3))
     inverse = inverse[:, :, None]                                    # (3, 3, 1, V, ...)
     with np.errstate(all="ignore"):
-        # k of Sec. V-A (camera_scale): the least-squares (k s + g) x p6 = 0, s = xyz p5
-        s0, s1, s2 = X * u5, Y * v5, Z * w5
-        g0, g1, g2 = T - X, T - Y, T - Z
-        a0, a1, a2 = s1 * w6 - s2 * v6, s2 * u6 - s0 * w6, s0 * v6 - s1 * u6
-        b0, b1, b2 = g1 * w6 - g2 * v6, g2 * u6 - g0 * w6, g0 * v6 - g1 * u6
-        k = -(a0 * b0 + a1 * b1 + a2 * b2) / (a0 * a0 + a1 * a1 + a2 * a2)
+        k = camera_scale(points[:, :, None], p5[:, None], p6[:, None])   # (R, V, ...)
         diagonal = [u5 * k - 1, v5 * k - 1, w5 * k - 1]             # C's c_mm, (R, V, ...)
         fourth = _squared_image_distance(
             [inverse[i, 0] + inverse[i, 1] + inverse[i, 2] for i in range(3)], image[3])
