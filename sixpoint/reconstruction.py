@@ -44,8 +44,9 @@ def check_cameras(cameras, name: str = "cameras", views: int | None = None) -> n
     return array
 
 
-def reconstruct(cameras, tracks) -> np.ndarray:
-    """Triangulate n points seen in V >= 2 views by linear least squares.
+def reconstruct(cameras, tracks, refine: bool = False) -> np.ndarray:
+    """Triangulate n points seen in V >= 2 views by linear least squares, optionally refined on
+    the reprojection error.
 
     Parameters
     ----------
@@ -53,6 +54,10 @@ def reconstruct(cameras, tracks) -> np.ndarray:
         Projection matrices (any projective frame, e.g. ``Solution.cameras``).
     tracks : array_like, shape (V, n, 2) or (V, n, 3)
         The n points in each view, pixels or homogeneous, in the cameras' image coordinates.
+    refine : bool
+        Refine each point by Levenberg-Marquardt on its sum of squared reprojection errors (px),
+        the cameras held (:data:`REFINE_ITERATIONS` steps at most).  The linear solution depends
+        on the cameras' projective frame; the refined one does not, up to the tolerance.
 
     Returns
     -------
@@ -105,7 +110,11 @@ def reconstruct(cameras, tracks) -> np.ndarray:
         raise ValueError("`tracks`: the triangulation's least-squares problem could not be "
                          "solved (SVD did not converge)") from None
     points = vt[:, -1, :]
+    if refine:
+        with np.errstate(all="ignore"):
+            points = _refine(cams, points, stack[..., :2] / stack[..., 2:])
     return points * np.sign(points[:, -1:] + (points[:, -1:] == 0))
+
 
 
 def reprojection_errors(cameras, points, tracks) -> np.ndarray:
@@ -123,3 +132,55 @@ def reprojection_errors(cameras, points, tracks) -> np.ndarray:
     projected = np.einsum("vij,nj->vni", np.asarray(cameras), np.asarray(points))
     projected = projected[..., :2] / projected[..., 2:]
     return np.linalg.norm(projected - np.asarray(tracks)[..., :2], axis=-1)
+
+
+#: Levenberg-Marquardt steps at most of ``reconstruct(..., refine=True)``.
+REFINE_ITERATIONS = 30
+
+
+def _refine(cameras, points, pixels):
+    """Each point (n, 4) moved to a minimum of its sum of squared reprojection errors through
+    ``cameras`` (V, 3, 4) to ``pixels`` (V, n, 2): Levenberg-Marquardt on its three coordinates
+    other than the largest (held at 1: the homogeneous scale is not a parameter), a damping per
+    point, the points not yet settled at once.  A point whose cost is not finite is left as
+    it is."""
+    def linearise(X, x):
+        y = np.einsum("vij,nj->vni", cameras, X)                          # (V, m, 3)
+        image = y[..., :2] / y[..., 2:]
+        r = image - x                                                     # (V, m, 2)
+        J = (cameras[:, None, :2] - image[..., None] * cameras[:, None, 2:]) / y[..., 2:, None]
+        return np.einsum("vnr,vnr->n", r, r), r, J                       # J: (V, m, 2, 4)
+
+    n = len(points)
+    held = np.argmax(np.abs(points), axis=1)
+    X = points / points[np.arange(n), held][:, None]
+    free = np.argsort(np.arange(4)[None] == held[:, None], axis=1, kind="stable")[:, :3]
+    cost, r, J = linearise(X, pixels)
+    damping = np.full(n, 1e-3)
+    active = np.flatnonzero(np.isfinite(cost))
+    for _ in range(REFINE_ITERATIONS):
+        if not active.size:
+            break
+        f = free[active]
+        Jf = np.take_along_axis(J[:, active], f[None, :, None, :], axis=-1)   # (V, m, 2, 3)
+        A = np.einsum("vnrk,vnrl->nkl", Jf, Jf)
+        g = np.einsum("vnrk,vnr->nk", Jf, r[:, active])
+        A_damped = A + (damping[active, None] * np.einsum("nkk->nk", A))[..., None] * np.eye(3)
+        try:
+            step = -np.linalg.solve(A_damped, g[..., None])[..., 0]
+        except np.linalg.LinAlgError:                                      # a singular point
+            break
+        candidate = X[active].copy()
+        np.put_along_axis(candidate, f, np.take_along_axis(candidate, f, axis=1) + step, axis=1)
+        new_cost, new_r, new_J = linearise(candidate, pixels[:, active])
+        better = np.isfinite(new_cost) & (new_cost < cost[active])
+        # settled: a step that gains at most 1e-12 of the cost, or is predicted to gain 1e-15
+        settled = ((better & (cost[active] - new_cost <= 1e-12 * cost[active]))
+                   | (-np.einsum("nk,nk->n", g, step) <= 1e-15 * cost[active]))
+        moved = active[better]
+        X[moved], cost[moved] = candidate[better], new_cost[better]
+        r[:, moved], J[:, moved] = new_r[:, better], new_J[:, better]
+        damping[active] = np.where(better, np.maximum(damping[active] / 3, 1e-12),
+                                   damping[active] * 4)
+        active = active[~settled & (damping[active] < 1e12) & (cost[active] > 0)]
+    return X / np.linalg.norm(X, axis=1, keepdims=True)

@@ -46,6 +46,29 @@ class TestReconstruct:
             reconstruct(cameras, tracks)
 
 
+    def test_refined_is_independent_of_the_projective_frame(self):
+        """The linear solution moves with the cameras' frame (here by up to pixels); the refined
+        one is the frame-free minimum of the reprojection error, below the linear cost."""
+        problem = random_problem(rng=0, n_points=200)
+        rng = np.random.default_rng(0)
+        tracks = problem.views + rng.normal(0, 1, problem.views.shape)
+        H = rng.normal(size=(4, 4))
+
+        def errors(cameras, refine):
+            return reprojection_errors(cameras, reconstruct(cameras, tracks, refine=refine),
+                                       tracks)
+        linear, refined = errors(problem.cameras, False), errors(problem.cameras, True)
+        assert np.abs(errors(problem.cameras @ H, False) - linear).max() > 0.1
+        assert np.abs(errors(problem.cameras @ H, True) - refined).max() < 1e-5
+        assert np.all((refined ** 2).sum(axis=0) <= (linear ** 2).sum(axis=0) * (1 + 1e-12))
+        assert (refined ** 2).sum() < 0.99 * (linear ** 2).sum()
+
+    def test_refined_keeps_exact_points(self):
+        problem = random_problem(rng=1, n_points=20)
+        X = reconstruct(problem.cameras, problem.views, refine=True)
+        assert reprojection_errors(problem.cameras, X, problem.views).max() < 1e-8
+
+
 class TestFundamentalMatrix:
     def test_holds_on_extra_points(self):
         problem = random_problem(rng=3, n_points=50)

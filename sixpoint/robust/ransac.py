@@ -146,9 +146,10 @@ def _hypotheses(pixels, rng, method, batch, max_iterations):
             yield iteration, sample, solved.cameras[k, :solved.counts[k]]
 
 
-def score(cameras, pixels, threshold):
-    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4), and the inliers (n,): the
-    points whose largest reprojection error over the views is below ``threshold`` (px).
+def score(cameras, pixels, threshold, refine=False):
+    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4) (refined when ``refine``), and
+    the inliers (n,): the points whose largest reprojection error over the views is below
+    ``threshold`` (px).
 
     Examples
     --------
@@ -158,13 +159,14 @@ def score(cameras, pixels, threshold):
     >>> points.shape, int(inliers.sum())
     ((10, 4), 10)
     """
-    points, error = largest_errors(cameras, pixels)
+    points, error = largest_errors(cameras, pixels, refine)
     return points, error < threshold
 
 
-def largest_errors(cameras, pixels):
-    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4), and each one's largest
-    reprojection error (n,) over the views (px); inf where it is not finite.
+def largest_errors(cameras, pixels, refine=False):
+    """All points (n, 4) triangulated with ``cameras`` (3, 3, 4) (refined on the reprojection
+    error when ``refine``: see :func:`sixpoint.reconstruction.reconstruct`), and each one's
+    largest reprojection error (n,) over the views (px); inf where it is not finite.
 
     Examples
     --------
@@ -175,6 +177,6 @@ def largest_errors(cameras, pixels):
     True
     """
     with np.errstate(all="ignore"):
-        points = reconstruct(cameras, pixels)
+        points = reconstruct(cameras, pixels, refine=refine)
         error = reprojection_errors(cameras, points, pixels).max(axis=0)
     return points, np.where(np.isfinite(error), error, np.inf)
