@@ -53,6 +53,18 @@ class TestBundleAdjust:
         result = bundle_adjust(problem.cameras, X, problem.views)
         assert result.rms_before < 1e-9 and result.rms_after < 1e-9
 
+    def test_converges_in_few_evaluations(self):
+        """From RANSAC's cameras, Gauss-Newton's few steps: 10-29 evaluations on these twelve
+        problems (a gauge held too long, or held by an entry that barely moves with camera 2's
+        scale, crawls: 13-242)."""
+        for seed in range(12):
+            problem = random_problem(rng=seed, n_points=60)
+            tracks = problem.views + np.random.default_rng(seed).normal(0, 0.5,
+                                                                       problem.views.shape)
+            found = ransac_three_views(tracks, threshold=2.0, rng=0)
+            result = bundle_adjust(found.cameras, found.points, tracks)
+            assert result.converged and result.evaluations <= 40, (seed, result.evaluations)
+
     def test_reduces_error_to_the_noise_level(self):
         problem, tracks = noisy_problem(5, n_points=60, noise=0.5)
         found = ransac_three_views(tracks, threshold=3.0, rng=0)
@@ -115,18 +127,18 @@ class TestBundleAdjust:
         import sixpoint.robust.bundle as bundle
         captured = {}
 
-        def capture(linearise, x, loss, f_scale, max_nfev):
+        def capture(linearise, x, *_):
             captured.update(linearise=linearise, x=x)
-            return x, "captured", 0, 0.0
+            return x, "captured", 0, 0.0, 1e-3
         monkeypatch.setattr(bundle, "_levenberg_marquardt", capture)
         _, tracks = noisy_problem(1, n_points=12)
         found = ransac_three_views(tracks, threshold=3.0, rng=0)
         bundle_adjust(found.cameras, found.points, tracks)
         linearise, x = captured["linearise"], captured["x"]
         _, camera_part, point_part = linearise(x)
-        # the residuals are strongly curved in the gauge frame (the differences' error falls
-        # as h^2: 1.8, 0.1, 1e-3, 1e-5 of the largest entry for h = 1e-6 .. 1e-9)
-        n_cam, h = camera_part.shape[-1], 1e-9
+        # the differences' error falls as h^2 (6e-5, 6e-7, 6e-9 of the largest entry for
+        # h = 1e-6, 1e-7, 1e-8)
+        n_cam, h = camera_part.shape[-1], 1e-8
         for k in range(len(x)):
             step = np.zeros_like(x)
             step[k] = h
@@ -137,7 +149,7 @@ class TestBundleAdjust:
                 point, coordinate = divmod(k - n_cam, 3)
                 analytic = np.zeros_like(numeric)
                 analytic[:, point] = point_part[:, point, :, coordinate]
-            assert np.abs(numeric - analytic).max() <= 1e-4 * np.abs(numeric).max(), k
+            assert np.abs(numeric - analytic).max() <= 1e-6 * np.abs(numeric).max(), k
 
 
 class TestDisambiguation:

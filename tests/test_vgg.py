@@ -109,3 +109,13 @@ class TestRealData:
         check = real_data.model_check(merton, 0, reference, trials=200)
         medians = check.groupby("kind")["residual"].median()
         assert medians["true"] < 1e-2 < medians["random"]
+
+    @pytest.mark.parametrize("views, seed", [((1, 2, 6), 1), ((5, 6, 8), 2), ((2, 3, 4), 2)])
+    def test_robust_fit_meets_the_goal(self, views, seed):
+        """Model House triplets and seeds on which classifying by the linear triangulation, or
+        optimising only the samples that beat the best optimised count, stops at 75-88 % of the
+        given cameras' inliers: at least 97 % here, at an RMS at most the given cameras'."""
+        from sixpoint.study.robust_benchmark import RMS_SLACK, benchmark
+        house = vgg.load_sequence("model_house")
+        [row] = benchmark([(house, views)], threshold=2.0, seeds=(seed,))
+        assert row["recovered"] >= 0.97 and row["rms"] <= row["given_rms"] + RMS_SLACK, row

@@ -72,42 +72,58 @@ _LOSSES = {  # rho(z) and rho'(z) of scipy.optimize.least_squares' losses, z = (
     "arctan": (np.arctan, lambda z: 1 / (1 + z * z)),
 }
 _FTOL = 1e-10
+#: Accepted steps in one gauge before it is chosen afresh: a gauge held by fixed entries
+#: becomes singular far from where it was chosen (the free entries stop spanning the
+#: reconstructions), and Levenberg-Marquardt then crawls towards that singularity.
+GAUGE_STEPS = 3
+_REGAUGE = "the gauge is chosen afresh"
 
 
-def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
+def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev, damping=1e-3, max_steps=None):
     """Minimise ``sum rho(r^2)`` by Levenberg-Marquardt on the normal equations, the points
     eliminated point by point (Schur complement), so each step costs O(n); robust losses by
-    reweighting with ``sqrt(rho')``.  Returns ``(x, message, evaluations, cost)``."""
+    reweighting with ``sqrt(rho')``.  Stops after ``max_steps`` accepted steps with the message
+    :data:`_REGAUGE`.  Returns ``(x, message, evaluations, cost, damping)``."""
     rho, weight = _LOSSES[loss]
 
     def cost(r):
         return 0.5 * f_scale ** 2 * float(np.sum(rho((r / f_scale) ** 2)))
 
     r, jc, jp = linearise(x)
-    current, evaluations, damping, growth = cost(r), 1, 1e-3, 2.0
+    current, evaluations, growth, steps = cost(r), 1, 2.0, 0
     message = "the maximum number of evaluations is exceeded"
     while evaluations < max_nfev:
         w = np.sqrt(weight((r / f_scale) ** 2))                             # (V, n, 2)
-        r_w, jc_w, jp_w = r * w, jc * w[..., None], jp * w[..., None]
-        U = np.einsum("vnri,vnrk->ik", jc_w, jc_w)                          # cameras
-        W = np.einsum("vnri,vnrk->nik", jc_w, jp_w)                         # (n, n_cam, 3)
-        Vp = np.einsum("vnri,vnrk->nik", jp_w, jp_w)                        # (n, 3, 3)
-        g_c = np.einsum("vnri,vnr->i", jc_w, r_w)
-        g_p = np.einsum("vnri,vnr->ni", jp_w, r_w)
+        # the weighted residuals and Jacobians with each point's 2V rows together, so that
+        # every product below is a (batched) matrix product
+        n = r.shape[1]
+        r_w = (r * w).transpose(1, 0, 2).reshape(n, -1)                     # (n, 2V)
+        jc_w = (jc * w[..., None]).transpose(1, 0, 2, 3).reshape(n, -1, jc.shape[-1])
+        jp_w = (jp * w[..., None]).transpose(1, 0, 2, 3).reshape(n, -1, 3)
+        jc_t = jc_w.transpose(0, 2, 1)                                      # (n, n_cam, 2V)
+        flat = jc_w.reshape(-1, jc.shape[-1])
+        U = flat.T @ flat                                                   # cameras
+        W = jc_t @ jp_w                                                     # (n, n_cam, 3)
+        Vp = jp_w.transpose(0, 2, 1) @ jp_w                                 # (n, 3, 3)
+        g_c = flat.T @ r_w.ravel()
+        g_p = (jp_w.transpose(0, 2, 1) @ r_w[..., None])[..., 0]            # (n, 3)
         d_c, d_p = np.diag(U) + 1e-12, np.einsum("nii->ni", Vp) + 1e-12    # Marquardt's scaling
         while evaluations < max_nfev:
             # (J^T J + damping D) step = -J^T r, the points eliminated (Schur complement)
             try:
                 V_inv = np.linalg.inv(Vp + damping * d_p[..., None] * np.eye(3))
-                WV = np.einsum("nik,nkl->nil", W, V_inv)
-                S = U + damping * np.diag(d_c) - np.einsum("nil,njl->ij", WV, W)
-                step_c = np.linalg.solve(S, -(g_c - np.einsum("nil,nl->i", WV, g_p)))
+                WV = W @ V_inv                                              # (n, n_cam, 3)
+                WV_flat = WV.transpose(1, 0, 2).reshape(len(U), -1)         # (n_cam, 3n)
+                S = (U + damping * np.diag(d_c)
+                     - WV_flat @ W.transpose(1, 0, 2).reshape(len(U), -1).T)
+                step_c = np.linalg.solve(S, -(g_c - WV_flat @ g_p.ravel()))
             except np.linalg.LinAlgError:                                   # too little damping
                 damping, growth = damping * growth, growth * 2
                 if damping > 1e16:
-                    return x, "the damped normal equations stay singular", evaluations, current
+                    return (x, "the damped normal equations stay singular", evaluations,
+                            current, damping)
                 continue
-            step_p = -np.einsum("nkl,nl->nk", V_inv, g_p + np.einsum("nik,i->nk", W, step_c))
+            step_p = -(V_inv @ (g_p + (step_c @ W))[..., None])[..., 0]
             predicted = 0.5 * (damping * (d_c @ step_c ** 2 + np.sum(d_p * step_p ** 2))
                                - g_c @ step_c - np.sum(g_p * step_p))
             candidate = x + np.concatenate([step_c, step_p.ravel()])
@@ -121,16 +137,20 @@ def _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev):
                 break
             damping, growth = damping * growth, growth * 2
             if damping > 1e16:
-                return x, "no step lowers the cost", evaluations, current
+                return x, "no step lowers the cost", evaluations, current, damping
         else:
             break
         # as SciPy's ftol: a small change counts only after a step the model predicted well
         converged = current - new <= _FTOL * current and gain > 0.25
         x, r, jc, jp, current = candidate, r_new, jc_new, jp_new, new
+        steps += 1
         if converged:
             message = f"converged: the cost changes by less than {_FTOL:g} of itself"
             break
-    return x, message, evaluations, current
+        if max_steps is not None and steps >= max_steps:
+            message = _REGAUGE
+            break
+    return x, message, evaluations, current, damping
 
 
 def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
@@ -202,11 +222,13 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
     cameras = similarity @ cameras
     # one fixed gauge can stop short of the minimum: after each convergence the gauge is chosen
     # afresh and the adjustment resumed, until a restart no longer lowers the cost
-    evaluations, previous, converged = 0, np.inf, None
+    evaluations, previous, converged, damping = 0, np.inf, None, 1e-3
     while evaluations < max_nfev:
-        cameras, points, message, used, cost = _adjust_in_gauge(
-            cameras, points, normalised, loss, f_scale * scale, max_nfev - evaluations)
+        cameras, points, message, used, cost, damping = _adjust_in_gauge(
+            cameras, points, normalised, loss, f_scale * scale, max_nfev - evaluations, damping)
         evaluations += used
+        if message == _REGAUGE:
+            continue
         if converged and previous - cost <= _FTOL * cost:   # the restart gained nothing
             message = converged
             break
@@ -219,7 +241,7 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
                         evaluations)
 
 
-def _adjust_in_gauge(cameras, points, tracks, loss, f_scale, max_nfev):
+def _adjust_in_gauge(cameras, points, tracks, loss, f_scale, max_nfev, damping):
     """One Levenberg-Marquardt run in the gauge chosen at (cameras, points); returns the refined
     cameras and points (unit norm), the message, the evaluations and the final cost."""
     V, n = tracks.shape[:2]
@@ -232,9 +254,13 @@ def _adjust_in_gauge(cameras, points, tracks, loss, f_scale, max_nfev):
     free_cam = np.ones((V, 3, 4), bool)
     free_cam[0] = False
     row = int(np.argmax(np.abs(cams[1, :, 3])))
-    other = (row + 1) % 3
     free_cam[1, row, :] = False
-    free_cam[1, other, 0] = False
+    # the fifth held entry fixes camera 2's scale: with the row held, entry (o, j) moves with
+    # the scale by A_oj - a_o A_rj / a_r (P2 = [A | a]); the entry that moves most is held
+    A, a = cams[1, :, :3], cams[1, :, 3]
+    sensitivity = np.abs(A - np.outer(a, A[row]) / a[row])
+    sensitivity[row] = -1
+    free_cam[1][np.unravel_index(np.argmax(sensitivity), (3, 3))] = False
     if V > 2:
         for v in range(2, V):
             free_cam[v].flat[np.argmax(np.abs(cams[v]))] = False
@@ -273,10 +299,11 @@ def _adjust_in_gauge(cameras, points, tracks, loss, f_scale, max_nfev):
 
     free_index = np.array([np.flatnonzero(row) for row in free_pt])       # (n, 3)
     x = np.concatenate([cams[free_cam], pts[free_pt]])
-    x, message, evaluations, cost = _levenberg_marquardt(linearise, x, loss, f_scale, max_nfev)
+    x, message, evaluations, cost, damping = _levenberg_marquardt(
+        linearise, x, loss, f_scale, max_nfev, damping, GAUGE_STEPS)
     c, p = unpack(x)
     refined_cams = c @ np.linalg.inv(H)
     refined_pts = p @ H.T
     refined_cams /= np.linalg.norm(refined_cams, axis=(1, 2), keepdims=True)
     refined_pts /= np.linalg.norm(refined_pts, axis=1, keepdims=True)
-    return refined_cams, refined_pts, message, evaluations, cost
+    return refined_cams, refined_pts, message, evaluations, cost, damping

@@ -2,11 +2,15 @@
 
 The minimal solution from six noisy points is a rough model, so its consensus misses inliers.
 :func:`fit_three_views` follows LO-RANSAC (Chum, Matas and Kittler, "Locally optimized RANSAC",
-DAGM 2003), as PoseLib and COLMAP do: whenever a sample gives a new best model, the model is
-re-fitted on its inliers (:func:`sixpoint.robust.bundle_adjust`) and every point re-classified,
-repeated while the inlier set grows; the adaptive stopping rule then uses the optimised count.
-At the end the best model is adjusted on its inliers and the points re-classified with the
-adjusted cameras, until the inlier set no longer changes.
+DAGM 2003), as PoseLib and COLMAP do: whenever a sample's model beats every earlier sample's,
+it is re-fitted on its inliers (:func:`sixpoint.robust.bundle_adjust`) and every point
+re-classified, repeated while the inlier set grows; the adaptive stopping rule then uses the
+optimised count.  At the end the best model is adjusted on its inliers and the points
+re-classified with the adjusted cameras, until the inlier set no longer changes.
+
+The minimal models are scored with the linear triangulation (fast); the optimised ones with the
+refined triangulation (``reconstruct(..., refine=True)``), whose errors do not depend on the
+cameras' projective frame, which the linear triangulation's do, by up to pixels.
 """
 
 from __future__ import annotations
@@ -23,8 +27,9 @@ from .ransac import _hypotheses, _pixels, largest_errors, required_iterations
 
 __all__ = ["RobustFit", "fit_three_views"]
 
-#: Evaluations of each local optimisation's adjustment (the final one runs to convergence).
-LOCAL_EVALUATIONS = 100
+#: Evaluations of each local optimisation's adjustment (the final one runs to convergence);
+#: an adjustment from a minimal model converges in 10-30.
+LOCAL_EVALUATIONS = 20
 #: Rounds of adjustment and re-classification at most, in each local optimisation and at the end.
 ROUNDS = 10
 #: The local optimisation's thresholds, in units of the inlier threshold.
@@ -57,7 +62,9 @@ class RobustFit:
 
 
 def _errors(cameras, pixels):
-    return largest_errors(cameras, pixels)[1]
+    """Each point's largest reprojection error (px), triangulated optimally: the linear
+    triangulation depends on the cameras' projective frame, by up to pixels."""
+    return largest_errors(cameras, pixels, refine=True)[1]
 
 
 def _adjust(cameras, pixels, chosen, max_nfev):
@@ -159,14 +166,20 @@ def fit_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000
     pixels = _pixels(tracks)
     n = pixels.shape[1]
     best, best_count, needed = None, -1, float(max_iterations)
+    best_minimal = -1
     iteration = 0
     for iteration, _, candidates in _hypotheses(pixels, np.random.default_rng(rng), method,
                                                 batch, max_iterations):
         for cameras in candidates:
-            inliers = _errors(cameras, pixels) < threshold
-            if int(inliers.sum()) <= best_count:
+            # a minimal model is scored with the linear triangulation (fast); each one that
+            # beats every minimal model so far is optimised locally and then scored with the
+            # refined triangulation (an optimised count is higher than any minimal one, so
+            # comparing with it alone would stop the local optimisation after the first)
+            inliers = largest_errors(cameras, pixels)[1] < threshold
+            if int(inliers.sum()) <= best_minimal:
                 continue
-            # local optimisation of a new best model
+            best_minimal = int(inliers.sum())
+            inliers = _errors(cameras, pixels) < threshold
             cameras, inliers = _local_optimisation(cameras, pixels, inliers, threshold)
             if int(inliers.sum()) > best_count:
                 best, best_count = (cameras, inliers), int(inliers.sum())
@@ -177,7 +190,7 @@ def fit_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000
         raise DegenerateConfigurationError("`tracks`: no six-point sample gave a solution")
     cameras, inliers, adjusted = _final(best[0], pixels, best[1], threshold)
     with np.errstate(all="ignore"):
-        points = reconstruct(cameras, pixels)
+        points = reconstruct(cameras, pixels, refine=True)
     if adjusted is not None:
         points[inliers] = adjusted
     rms = float(np.sqrt(np.mean(reprojection_errors(cameras, points[inliers],

@@ -21,6 +21,7 @@ from ..collineations import normalizing_similarity, space_collineation
 from ..epipolar import fundamental_matrix
 from .experiments import closest_in_batch
 from ..invariants import image_invariants, relation_residual, space_invariants
+from ..robust.fit import fit_three_views
 from ..reconstruction import reconstruct, reprojection_errors
 from ..solve import solve_three_views
 
@@ -179,21 +180,24 @@ def _symmetric_epipolar_distance(F, xi, xj):
                   + algebraic / np.linalg.norm(lines_i[:, :2], axis=1))
 
 
-def epipolar_study(sequence, views, reference, sixth) -> pd.DataFrame:
-    """Sec. V-C: F of every pair of ``views`` from the six-point cameras, against F of the given
-    cameras: median symmetric epipolar distance (px) of all points seen in both views.
+def epipolar_study(sequence, views, reference, sixth, threshold=2.0, rng=0) -> pd.DataFrame:
+    """Sec. V-C: F of every pair of ``views`` from the six-point cameras, against F of the
+    robust fit of all points seen in the three views (:func:`sixpoint.robust.fit_three_views`
+    with ``threshold`` px and ``rng``) and F of the given cameras: median symmetric epipolar
+    distance (px) of all points seen in both views.
 
     Examples
     --------
     >>> sequence = simulated_sequence(n_points=30, noise=0.0)
     >>> table = epipolar_study(sequence, (0, 1, 2), [0, 1, 2, 3, 4], 5)
-    >>> table["pair"].tolist(), bool(table["six_point_F_px"].max() < 1e-6)
+    >>> table["pair"].tolist(), bool(table[["six_point_F_px", "robust_fit_F_px"]].max().max() < 1e-6)
     (['0,1', '0,2', '1,2'], True)
     """
     six = list(reference) + [int(sixth)]
     indices = sequence.seen_in(views)
     _, solution, _ = _best_solution(solve_three_views(sequence.tracks(views, six)),
                                     sequence.tracks(views, indices))
+    fit = fit_three_views(sequence.tracks(views), threshold=threshold, rng=rng)
     records = []
     for a, b in itertools.combinations(range(3), 2):
         pair = sequence.seen_in([views[a], views[b]])
@@ -202,6 +206,8 @@ def epipolar_study(sequence, views, reference, sixth) -> pd.DataFrame:
         given = fundamental_matrix(sequence.cameras[list(views)], a, b)
         records.append({"pair": f"{views[a]},{views[b]}", "points": len(pair),
                         "six_point_F_px": float(np.median(_symmetric_epipolar_distance(ours, xi, xj))),
+                        "robust_fit_F_px": float(np.median(_symmetric_epipolar_distance(
+                            fundamental_matrix(fit.cameras, a, b), xi, xj))),
                         "given_cameras_F_px": float(np.median(
                             _symmetric_epipolar_distance(given, xi, xj)))})
     return pd.DataFrame.from_records(records)

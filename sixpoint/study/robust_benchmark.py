@@ -2,8 +2,9 @@
 
 For Merton College I (views 1-3) and every triplet of Model House views with at least 30 common
 points, and a few seeds: the points the given (ground-truth) cameras explain within the
-threshold (triangulated with them), the inliers of :func:`sixpoint.robust.fit_three_views` and of
-plain :func:`sixpoint.robust.ransac_three_views`, the share of the given inliers each recovers,
+threshold (each optimally triangulated with them, as the fit classifies its own), the inliers
+of :func:`sixpoint.robust.fit_three_views` and of plain
+:func:`sixpoint.robust.ransac_three_views`, the share of the given inliers each recovers,
 the fit's inlier RMS beside the given cameras' RMS on the same inliers, and the seconds taken.
 The goal: at least 97 % recovered and an RMS at most the given cameras', on every row.
 
@@ -17,13 +18,13 @@ import itertools
 import time
 
 import numpy as np
+import pandas as pd
 
 from .. import vgg
-from ..reconstruction import reconstruct, reprojection_errors
-from ..robust import fit_three_views, ransac_three_views
-from ..robust.ransac import score
+from ..robust import ransac_three_views
+from .robust_studies import inlier_rms, robust_fit
 
-__all__ = ["RMS_SLACK", "triplets", "benchmark"]
+__all__ = ["RMS_SLACK", "triplets", "benchmark", "real_cases", "table"]
 
 #: Slack (px) of "an RMS at most the given cameras'": both are rounding noise on exact data.
 RMS_SLACK = 1e-6
@@ -46,12 +47,6 @@ def triplets(sequence, minimum=30):
             if len(sequence.seen_in(t)) >= minimum]
 
 
-def _rms(cameras, tracks):
-    with np.errstate(all="ignore"):
-        errors = reprojection_errors(cameras, reconstruct(cameras, tracks), tracks)
-    return float(np.sqrt(np.mean(errors ** 2)))
-
-
 def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
     """One row per ``(sequence, triplet)`` of ``cases`` and seed: see the module docstring.
 
@@ -64,15 +59,13 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
     """
     rows = []
     for sequence, views in cases:
-        tracks = sequence.tracks(views)
-        _, given = score(sequence.cameras[list(views)], tracks, threshold)
         for seed in seeds:
             start = time.perf_counter()
-            fit = fit_three_views(tracks, threshold=threshold, rng=seed)
+            tracks, fit, given = robust_fit(sequence, views, threshold, rng=seed)
             seconds = time.perf_counter() - start
             plain = ransac_three_views(tracks, threshold=threshold, rng=seed)
             recovered = float((fit.inliers & given).sum() / max(given.sum(), 1))
-            given_rms = _rms(sequence.cameras[list(views)], tracks[:, fit.inliers])
+            given_rms = inlier_rms(sequence.cameras[list(views)], tracks[:, fit.inliers])
             rows.append({"sequence": sequence.name, "triplet": views, "points": tracks.shape[1],
                          "seed": seed, "given_inliers": int(given.sum()),
                          "ransac_inliers": int(plain.inliers.sum()),
@@ -84,6 +77,36 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
     return rows
 
 
+def real_cases(merton, house, every=1):
+    """The ``cases`` of :func:`benchmark`: ``merton`` (views 1-3) and every ``every``-th triplet
+    of ``house`` views with at least 30 common points (the loaded VGG sequences).
+
+    Examples
+    --------
+    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> toy = simulated_sequence(n_points=30)
+    >>> [views for _, views in real_cases(toy, toy)]
+    [(0, 1, 2), (0, 1, 2)]
+    """
+    return [(merton, (0, 1, 2))] + [(house, t) for t in triplets(house)[::every]]
+
+
+def table(rows):
+    """The rows of :func:`benchmark` as a DataFrame without the seconds (which depend on the
+    machine): one row per sequence, triplet and seed.
+
+    Examples
+    --------
+    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> rows = benchmark([(simulated_sequence(n_points=30, noise=0.0), (0, 1, 2))], seeds=(0,))
+    >>> table(rows)[["given_inliers", "inliers", "recovered", "met"]].to_numpy().tolist()
+    [[30, 30, 1.0, True]]
+    """
+    frame = pd.DataFrame.from_records(rows).drop(columns="seconds")
+    frame["triplet"] = frame["triplet"].map(lambda t: ",".join(map(str, t)))
+    return frame.set_index(["sequence", "triplet", "seed"])
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--threshold", type=float, default=2.0)
@@ -91,8 +114,7 @@ def main(argv=None) -> None:
     parser.add_argument("--every", type=int, default=1, help="every k-th Model House triplet")
     args = parser.parse_args(argv)
     merton, house = vgg.load_sequence("merton_college_I"), vgg.load_sequence("model_house")
-    cases = [(merton, (0, 1, 2))] + [(house, t) for t in triplets(house)[::args.every]]
-    rows = benchmark(cases, args.threshold, tuple(args.seeds))
+    rows = benchmark(real_cases(merton, house, args.every), args.threshold, tuple(args.seeds))
     print(f"threshold {args.threshold} px, seeds {args.seeds}")
     print("| sequence | triplet | points | seed | given inliers | RANSAC (recovered) "
           "| fit_three_views (recovered) | RMS fit | RMS given | s | goal met |")

@@ -1,4 +1,4 @@
-"""Studies beyond the paper: refined invariants on real data, and choosing among
+"""Studies beyond the paper: invariants from a robust fit on real data, and choosing among
 multiple solutions with a seventh point or a fourth view."""
 
 from __future__ import annotations
@@ -11,39 +11,59 @@ from ..invariants import space_invariants
 from ..reconstruction import reconstruct, reprojection_errors
 from ..simulation import random_problem
 from ..solve import solve_three_views
-from ..robust.bundle import bundle_adjust
-from ..robust.ransac import ransac_three_views
+from ..robust.fit import fit_three_views
+from ..robust.ransac import score
 
-__all__ = ["robust_fit", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
+__all__ = ["robust_fit", "inlier_rms", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
            "disambiguation_study"]
 
 
 def robust_fit(sequence, views, threshold=1.0, rng=0):
-    """RANSAC then bundle adjustment of the inliers, for all points seen in ``views``.
+    """:func:`sixpoint.robust.fit_three_views` (LO-RANSAC, then bundle adjustment and
+    re-classification) on all points seen in ``views``, and the points the given cameras explain
+    within the same threshold (optimally triangulated with them).
 
-    Returns ``(tracks, RansacResult, BundleResult)``.
+    Returns ``(tracks, RobustFit, given_inliers)``.
 
     Examples
     --------
     >>> from sixpoint.study.real_data import simulated_sequence
-    >>> tracks, found, refined = robust_fit(simulated_sequence(n_points=30), (0, 1, 2), threshold=2.0)
-    >>> tracks.shape, bool(refined.rms_after < 1.0)
-    ((3, 30, 2), True)
+    >>> tracks, fit, given = robust_fit(simulated_sequence(n_points=30), (0, 1, 2), threshold=2.0)
+    >>> tracks.shape, bool(fit.rms < 1.0), int((fit.inliers & given).sum()) == int(given.sum())
+    ((3, 30, 2), True, True)
     """
     tracks = sequence.tracks(views)
-    found = ransac_three_views(tracks, threshold=threshold, rng=rng)
-    refined = bundle_adjust(found.cameras, found.points[found.inliers], tracks[:, found.inliers])
-    return tracks, found, refined
+    fit = fit_three_views(tracks, threshold=threshold, rng=rng)
+    _, given = score(sequence.cameras[list(views)], tracks, threshold, refine=True)
+    return tracks, fit, given
+
+
+def inlier_rms(cameras, tracks):
+    """Reprojection RMS (px) of ``tracks`` (3, n, 2) through ``cameras`` (3, 3, 4), each point
+    optimally triangulated with them.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> problem = random_problem(rng=0, n_points=10)
+    >>> bool(inlier_rms(problem.cameras, problem.views) < 1e-9)
+    True
+    """
+    with np.errstate(all="ignore"):
+        points = reconstruct(cameras, tracks, refine=True)
+    return float(np.sqrt(np.mean(reprojection_errors(cameras, points, tracks) ** 2)))
 
 
 def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=None):
     """For the six-point sets of a Table VII analogue (``table`` from
     :func:`sixpoint.study.real_data.table_seven`, its reference points in ``reference``), the
-    invariants from the RANSAC + bundle-adjusted reconstruction beside the minimal solution's.
+    invariants from the robust fit's cameras beside the minimal solution's.
 
-    The six points of each set are triangulated with the refined cameras (inliers or not).
+    The six points of each set are triangulated with the fitted cameras (inliers or not).
     ``fit``: a :func:`robust_fit` result to reuse (else one is made with ``threshold``, ``rng``).
-    Returns ``(summary dict, per-set DataFrame)``.
+    Returns ``(summary dict, per-set DataFrame)``: the points, the fit's inliers, the given
+    cameras' inliers and the share of them the fit recovers, the inlier RMS (px) of the fit and
+    of the given cameras on the same inliers, and the median relative errors.
 
     Examples
     --------
@@ -51,17 +71,16 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
     >>> sequence = simulated_sequence(n_points=30, noise=0.2)
     >>> table = table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4])
     >>> summary, per_set = robust_invariants_table(sequence, (0, 1, 2), table, threshold=2.0)
-    >>> summary["sets"], bool(summary["rms_after_px"] < 0.3)
-    (25, True)
+    >>> summary["sets"], bool(summary["rms_px"] < 0.3), summary["recovered"]
+    (25, True, 1.0)
     """
     indices = sequence.seen_in(views)
-    tracks, found, refined = robust_fit(sequence, views, threshold, rng) if fit is None else fit
-    inliers = found.inliers
+    tracks, found, given = robust_fit(sequence, views, threshold, rng) if fit is None else fit
     records = []
     reference = table.attrs["reference"]
     for _, row in table.iterrows():
         six = list(reference) + [int(row["sixth"])]
-        points = reconstruct(refined.cameras, sequence.tracks(views, six))
+        points = reconstruct(found.cameras, sequence.tracks(views, six), refine=True)
         try:
             inv = np.array(space_invariants(points))
         except DegenerateConfigurationError:
@@ -70,8 +89,11 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
         records.append({"sixth": int(row["sixth"]), "minimal_rel_error": row["rel_error"],
                         "refined_rel_error": float(np.linalg.norm(inv - known) / np.linalg.norm(known))})
     per_set = pd.DataFrame.from_records(records)
-    summary = {"points": len(indices), "inliers": int(inliers.sum()), "samples": found.iterations,
-               "rms_before_px": refined.rms_before, "rms_after_px": refined.rms_after,
+    given_rms = inlier_rms(sequence.cameras[list(views)], tracks[:, found.inliers])
+    summary = {"points": len(indices), "inliers": int(found.inliers.sum()),
+               "given_inliers": int(given.sum()),
+               "recovered": float((found.inliers & given).sum() / max(int(given.sum()), 1)),
+               "rms_px": found.rms, "given_rms_px": given_rms,
                "sets": len(per_set),
                "median_minimal_rel_error": float(per_set["minimal_rel_error"].median()),
                "median_refined_rel_error": float(per_set["refined_rel_error"].median())}
