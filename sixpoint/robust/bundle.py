@@ -7,12 +7,13 @@ costs O(n); the robust losses of :func:`scipy.optimize.least_squares` by reweigh
 
 The projective gauge (15 degrees of freedom) is fixed explicitly: the frame is changed so that
 camera 1 is ``[I | 0]`` and held; camera 2 has five entries held (the row of its largest
-fourth-column entry and one entry of another row: scale, and the four-parameter family
-``H = [[I, 0], [v^T, l]]`` that keeps camera 1 at ``[I | 0]``); camera 3 has its largest entry
-held (scale); each point has its largest coordinate held (scale).  One fixed gauge can stop
-short of the minimum, so after each convergence the gauge is chosen afresh at the current
-estimate and the adjustment resumed until a restart no longer lowers the cost (the tests compare
-the end cost with SciPy's ``least_squares`` on all entries).  The image coordinates are
+fourth-column entry and the entry of another row that moves most with the camera's scale:
+scale, and the four-parameter family ``H = [[I, 0], [v^T, l]]`` that keeps camera 1 at
+``[I | 0]``); camera 3 has its largest entry held (scale); each point has its largest coordinate
+held (scale).  Held entries fix the gauge well only near where they were chosen, so the gauge is
+chosen afresh at the current estimate every :data:`GAUGE_STEPS` accepted steps and after each
+convergence, until a restart no longer lowers the cost (the tests compare the end cost with
+SciPy's ``least_squares`` on all entries).  The image coordinates are
 normalised first (centroid 0 per view, one common scale, Hartley's conditioning), which leaves
 the minima where they are and conditions the steps.
 """
@@ -220,8 +221,8 @@ def bundle_adjust(cameras, points, tracks, loss="linear", f_scale=1.0,
     similarity[:, 2, 2] = 1.0
     normalised = scale * (tracks - centre[:, None])
     cameras = similarity @ cameras
-    # one fixed gauge can stop short of the minimum: after each convergence the gauge is chosen
-    # afresh and the adjustment resumed, until a restart no longer lowers the cost
+    # the gauge is chosen afresh every GAUGE_STEPS accepted steps and after each convergence,
+    # until a restart no longer lowers the cost
     evaluations, previous, converged, damping = 0, np.inf, None, 1e-3
     while evaluations < max_nfev:
         cameras, points, message, used, cost, damping = _adjust_in_gauge(

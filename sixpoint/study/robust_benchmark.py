@@ -47,8 +47,9 @@ def triplets(sequence, minimum=30):
             if len(sequence.seen_in(t)) >= minimum]
 
 
-def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
-    """One row per ``(sequence, triplet)`` of ``cases`` and seed: see the module docstring.
+def benchmark(cases, threshold=2.0, seeds=(0, 1, 2), progress=False):
+    """One row per ``(sequence, triplet)`` of ``cases`` and seed: see the module docstring
+    (``progress``: a tqdm bar on stderr, one step per case).
 
     Examples
     --------
@@ -57,8 +58,10 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2)):
     >>> rows[0]["recovered"], rows[0]["met"]
     (1.0, True)
     """
+    from tqdm import tqdm
+
     rows = []
-    for sequence, views in cases:
+    for sequence, views in tqdm(cases, desc="triplets", disable=not progress, leave=False):
         for seed in seeds:
             start = time.perf_counter()
             tracks, fit, given = robust_fit(sequence, views, threshold, rng=seed)
@@ -114,7 +117,8 @@ def main(argv=None) -> None:
     parser.add_argument("--every", type=int, default=1, help="every k-th Model House triplet")
     args = parser.parse_args(argv)
     merton, house = vgg.load_sequence("merton_college_I"), vgg.load_sequence("model_house")
-    rows = benchmark(real_cases(merton, house, args.every), args.threshold, tuple(args.seeds))
+    rows = benchmark(real_cases(merton, house, args.every), args.threshold, tuple(args.seeds),
+                     progress=True)
     print(f"threshold {args.threshold} px, seeds {args.seeds}")
     print("| sequence | triplet | points | seed | given inliers | RANSAC (recovered) "
           "| fit_three_views (recovered) | RMS fit | RMS given | s | goal met |")
