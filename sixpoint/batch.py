@@ -15,7 +15,7 @@ import numpy as np
 
 from ._small import largest_entry
 from ._validation import _as_real_array
-from .kernel import cameras_from_points, invariants_of_points, kernel_layout, solve_kernel
+from .kernel import batch_cameras, invariants_of_points, kernel_layout, solve_kernel
 from .routes import DEFAULT_METHOD, get_route
 
 __all__ = ["CHUNK", "BatchSolutions", "solve_three_views_batch"]
@@ -145,10 +145,8 @@ def _collect(result, usable, return_cameras):
     sign = np.where(largest_entry(point) < 0, -1.0, 1.0)                 # (3, n)
     cameras = None
     if return_cameras:           # from the sorted points (a camera depends on its point only)
-        cameras = cameras_from_points(np.where(real, point, 1.0), result["p5"], result["p6"],
-                                      result["inverse"])                 # (3, 4, R, V, n)
-        cameras = np.where(real[:, None], cameras * sign[:, None], np.nan)
-        cameras = np.ascontiguousarray(np.transpose(cameras, (4, 2, 3, 0, 1)))  # (n, R, V, 3, 4)
+        cameras = batch_cameras(np.where(real, point, 1.0), result["p5"], result["p6"],
+                                result["inverse"], np.where(real, sign, np.nan))  # (n, R, V, 3, 4)
     point = np.where(real, point * sign, np.nan)
     invariants = invariants_of_points(point)                             # (3, 3, n)
     return (np.ascontiguousarray(np.transpose(invariants, (2, 1, 0))), real.sum(axis=0),

@@ -23,7 +23,7 @@ from .routes import DEFAULT_METHOD, get_route
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
 __all__ = ["REAL_TOLERANCE", "RESIDUAL_TOLERANCE", "BASE_POINT_TOLERANCE", "DUPLICATE_TOLERANCE",
-           "INFINITY_TOLERANCE", "solve_kernel", "kernel_layout", "cameras_from_points",
+           "INFINITY_TOLERANCE", "solve_kernel", "kernel_layout", "cameras_from_points", "batch_cameras",
            "canonical_views", "reprojection_residuals", "invariants_of_points"]
 
 #: A root counts as real when its imaginary part is below this, relative to its modulus.
@@ -126,6 +126,43 @@ def cameras_from_points(points, p5, p6, inverse) -> np.ndarray:
     points = points[:, :, None]                                       # (4, R, 1, ...)
     p5, p6, inverse = p5[:, None], p6[:, None], inverse[:, :, None]   # (3, 1, V, ...)
     return pixel_camera(canonical_camera(camera_scale(points, p5, p6), p5), inverse)
+
+
+def batch_cameras(points, p5, p6, inverse, sign) -> np.ndarray:
+    """The batch's cameras (n, R, V, 3, 4) of roots ``points`` (4, R, n), each of unit Frobenius
+    norm times ``sign`` (R, n) (NaN where ``sign`` is NaN): :func:`cameras_from_points` written
+    for the camera's structure and into the batch's layout.
+
+    ``A^-1 C`` has the columns ``c_mm`` times column m of ``A^-1`` and ``A^-1 (1, 1, 1)``, so
+    the root enters only through the three ``c_mm``; the norm is
+    ``sum_m c_mm^2 |A^-1_m|^2 + |A^-1 (1, 1, 1)|^2``.
+
+    Examples
+    --------
+    >>> from sixpoint.simulation import random_problem
+    >>> views = random_problem(rng=0).views
+    >>> out = solve_kernel(kernel_layout(views[None]))
+    >>> points = out["points"].real
+    >>> fast = batch_cameras(points, out["p5"], out["p6"], out["inverse"], np.ones((3, 1)))
+    >>> plain = cameras_from_points(points, out["p5"], out["p6"], out["inverse"])
+    >>> fast.shape, bool(np.allclose(fast, np.transpose(plain, (4, 2, 3, 0, 1)), atol=1e-14))
+    ((1, 3, 3, 3, 4), True)
+    """
+    k = camera_scale(points[:, :, None], p5[:, None], p6[:, None])      # (R, V, n)
+    diagonal = [p5[m][None] * k - 1 for m in range(3)]                 # c_mm, (R, V, n)
+    columns = [inverse[:, m][:, None] for m in range(3)]                # (3, 1, V, n)
+    fourth = (inverse[:, 0] + inverse[:, 1] + inverse[:, 2])[:, None]   # (3, 1, V, n)
+    squared = sum_first(fourth * fourth)
+    for m in range(3):
+        squared = squared + diagonal[m] * diagonal[m] * sum_first(columns[m] * columns[m])
+    scale = sign[:, None] / np.sqrt(squared)                            # (R, V, n)
+    R, V, n = k.shape
+    out = np.empty((n, R, V, 3, 4))
+    view = out.transpose(3, 4, 1, 2, 0)                                 # (3, 4, R, V, n)
+    for m in range(3):
+        view[:, m] = columns[m] * (diagonal[m] * scale)
+    view[:, 3] = fourth * scale
+    return out
 
 
 def kernel_layout(views) -> np.ndarray:
