@@ -74,20 +74,23 @@ def _adjust(cameras, pixels, chosen, max_nfev):
     return bundle_adjust(cameras, start, subset, max_nfev=max_nfev)
 
 
-def _local_optimisation(cameras, pixels, inliers, threshold):
+def _local_optimisation(cameras, pixels, threshold):
     """Re-fit a new best model on the points within a shrinking threshold (:data:`SCHEDULE`
     times ``threshold``, after Chum et al.'s iterative scheme), keeping each re-fit whose inlier
-    set (at ``threshold``) is larger, while the set grows."""
+    set (at ``threshold``) is larger, while the set grows: ``(cameras, inliers)``."""
+    errors = _errors(cameras, pixels)
+    inliers = errors < threshold
     for _ in range(ROUNDS):
         grown = False
         for factor in SCHEDULE:
-            chosen = _errors(cameras, pixels) < factor * threshold
+            chosen = errors < factor * threshold
             if chosen.sum() < 6:
                 continue
             adjusted = _adjust(cameras, pixels, chosen, LOCAL_EVALUATIONS)
-            new = _errors(adjusted.cameras, pixels) < threshold
+            new_errors = _errors(adjusted.cameras, pixels)
+            new = new_errors < threshold
             if new.sum() > inliers.sum():
-                cameras, inliers, grown = adjusted.cameras, new, True
+                cameras, inliers, errors, grown = adjusted.cameras, new, new_errors, True
         if not grown:
             break
     return cameras, inliers
@@ -179,8 +182,7 @@ def fit_three_views(tracks, threshold=1.0, confidence=0.999, max_iterations=2000
             if int(inliers.sum()) <= best_minimal:
                 continue
             best_minimal = int(inliers.sum())
-            inliers = _errors(cameras, pixels) < threshold
-            cameras, inliers = _local_optimisation(cameras, pixels, inliers, threshold)
+            cameras, inliers = _local_optimisation(cameras, pixels, threshold)
             if int(inliers.sum()) > best_count:
                 best, best_count = (cameras, inliers), int(inliers.sum())
                 needed = required_iterations(best_count / n, confidence)

@@ -21,8 +21,8 @@ import numpy as np
 import pandas as pd
 
 from .. import vgg
-from ..robust import ransac_three_views
-from .robust_studies import inlier_rms, robust_fit
+from ..robust import fit_three_views, ransac_three_views
+from .robust_studies import given_inliers, inlier_rms
 
 __all__ = ["RMS_SLACK", "triplets", "benchmark", "real_cases", "table"]
 
@@ -62,9 +62,10 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2), progress=False):
 
     rows = []
     for sequence, views in tqdm(cases, desc="triplets", disable=not progress, leave=False):
+        tracks, given = sequence.tracks(views), given_inliers(sequence, views, threshold)
         for seed in seeds:
             start = time.perf_counter()
-            tracks, fit, given = robust_fit(sequence, views, threshold, rng=seed)
+            fit = fit_three_views(tracks, threshold=threshold, rng=seed)
             seconds = time.perf_counter() - start
             plain = ransac_three_views(tracks, threshold=threshold, rng=seed)
             recovered = float((fit.inliers & given).sum() / max(given.sum(), 1))

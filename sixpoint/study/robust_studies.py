@@ -14,7 +14,7 @@ from ..solve import solve_three_views
 from ..robust.fit import fit_three_views
 from ..robust.ransac import score
 
-__all__ = ["robust_fit", "inlier_rms", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
+__all__ = ["robust_fit", "given_inliers", "inlier_rms", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
            "disambiguation_study"]
 
 
@@ -33,9 +33,21 @@ def robust_fit(sequence, views, threshold=1.0, rng=0):
     ((3, 30, 2), True, True)
     """
     tracks = sequence.tracks(views)
-    fit = fit_three_views(tracks, threshold=threshold, rng=rng)
-    _, given = score(sequence.cameras[list(views)], tracks, threshold, refine=True)
-    return tracks, fit, given
+    return tracks, fit_three_views(tracks, threshold=threshold, rng=rng), \
+        given_inliers(sequence, views, threshold)
+
+
+def given_inliers(sequence, views, threshold):
+    """The points seen in ``views`` that the given cameras explain within ``threshold`` px
+    (largest reprojection error over the views, each point optimally triangulated with them).
+
+    Examples
+    --------
+    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> int(given_inliers(simulated_sequence(n_points=30), (0, 1, 2), 2.0).sum())
+    30
+    """
+    return score(sequence.cameras[list(views)], sequence.tracks(views), threshold, refine=True)[1]
 
 
 def inlier_rms(cameras, tracks):
