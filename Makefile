@@ -3,6 +3,8 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+# The oldest Python the lock in environment.txt installs on (pyproject.toml's requires-python).
+PYTHON_FLOOR := 3.11.5
 
 # Real data (Oxford VGG sequences) is read from $SIXPOINT_VGG_DATA; default to the shared copy.
 ifneq ($(wildcard ../shared/data/vgg),)
@@ -14,11 +16,15 @@ export PYTHONHASHSEED := 0
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 
-.PHONY: setup reproduce test test-notebooks benchmark lock clean execute/%
+.PHONY: setup reproduce test test-notebooks stress benchmark lock clean execute/%
 
 setup: $(STAMP)
 
 $(STAMP): environment.txt pyproject.toml
+	@found="$$($(PYTHON) -c 'import sys; print("%d.%d.%d" % sys.version_info[:3])')" || { \
+	  echo "sixpoint needs Python $(PYTHON_FLOOR) or newer: '$(PYTHON)' did not run"; exit 1; }; \
+	if [ "$$(printf '%s\n' "$(PYTHON_FLOOR)" "$$found" | sort -V | head -n 1)" != "$(PYTHON_FLOOR)" ]; then \
+	  echo "sixpoint needs Python $(PYTHON_FLOOR) or newer; $(PYTHON) is Python $$found (set PYTHON=python3.12, for example)"; exit 1; fi
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
@@ -51,6 +57,12 @@ test: $(STAMP)
 test-notebooks: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
 	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
+
+# The browser test ten times, then the whole suite once, with every core kept busy by another
+# process (tests/stress/under_load.py): the tests wait for states, never for time.
+stress: $(STAMP)
+	$(PY) tests/stress/under_load.py --repeat 10 -- $(PY) -m pytest -q tests/test_browser.py
+	$(PY) tests/stress/under_load.py --repeat 1 -- $(MAKE) test
 
 benchmark: $(STAMP)
 	$(PY) -m sixpoint.benchmarks.accuracy

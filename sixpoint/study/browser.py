@@ -1,0 +1,205 @@
+"""The explorer notebook in a real browser: JupyterLab on a free local port and headless Chromium
+driven by selenium.  The browser test (``tests/test_browser.py``) and the explorer's latency
+benchmark drive the page through :class:`ExplorerPage`.
+
+Every wait here waits for a state of the page (the server answering, the kernel idle, the widget's
+output showing its text and a decoded figure); the timeout only bounds it.  Needs the ``test``
+extra (selenium) and Debian's ``chromium`` and ``chromium-driver``; ``SIXPOINT_CHROMIUM`` and
+``SIXPOINT_CHROMEDRIVER`` name other binaries.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+__all__ = ["TIMEOUT", "browser_binaries", "jupyterlab", "chromium", "ExplorerPage"]
+
+#: Seconds that bound each wait (server, kernel, run-all, one update).
+TIMEOUT = 240
+
+
+def browser_binaries():
+    """``(chromium, chromedriver)`` paths, either None where not found."""
+    return (os.environ.get("SIXPOINT_CHROMIUM") or shutil.which("chromium"),
+            os.environ.get("SIXPOINT_CHROMEDRIVER") or shutil.which("chromedriver"))
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def jupyterlab(notebook, folder):
+    """A JupyterLab server on a free port serving a copy of ``notebook``, with its configuration,
+    runtime, data and workspace folders under ``folder`` and a user's inline backend
+    (``MPLBACKEND`` unset); yields the notebook's URL once the server answers."""
+    folder = Path(folder)
+    root = folder / "root"
+    root.mkdir(parents=True, exist_ok=True)
+    shutil.copy(notebook, root / Path(notebook).name)
+    port, token = _free_port(), os.urandom(16).hex()
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    env.update({name: str(folder / sub) for name, sub in [
+        ("JUPYTER_CONFIG_DIR", "config"), ("JUPYTER_RUNTIME_DIR", "runtime"),
+        ("JUPYTER_DATA_DIR", "data"), ("JUPYTERLAB_WORKSPACES_DIR", "workspaces")]})
+    log_path = folder / "server.log"
+    with open(log_path, "w") as log:
+        server = subprocess.Popen(
+            [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
+             "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
+             "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
+             f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True"],
+            env=env, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            deadline = time.monotonic() + TIMEOUT
+            while True:                      # the state waited for: the API answers
+                if server.poll() is not None:
+                    raise RuntimeError(f"JupyterLab exited:\n{log_path.read_text()}")
+                try:
+                    urllib.request.urlopen(
+                        f"http://127.0.0.1:{port}/api/status?token={token}", timeout=5)
+                    break
+                except OSError:
+                    if time.monotonic() > deadline:
+                        raise TimeoutError(f"JupyterLab did not answer within {TIMEOUT} s:\n"
+                                           f"{log_path.read_text()}") from None
+                    time.sleep(0.2)
+            yield f"http://127.0.0.1:{port}/lab/tree/{Path(notebook).name}?token={token}"
+        finally:
+            server.terminate()
+            try:
+                server.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                server.kill()
+                server.wait()
+
+
+@contextlib.contextmanager
+def chromium(folder, width=1400, height=2000):
+    """Headless Chromium under ChromeDriver, its profile in ``folder``."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    binary, driver_binary = browser_binaries()
+    options = webdriver.ChromeOptions()
+    options.binary_location = binary
+    for flag in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                 "--disable-quic", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync",
+                 "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
+                 f"--window-size={width},{height}", f"--user-data-dir={folder}"]:
+        options.add_argument(flag)
+    driver = webdriver.Chrome(options=options, service=Service(driver_binary))
+    driver.set_script_timeout(TIMEOUT)
+    try:
+        yield driver
+    finally:
+        driver.quit()
+
+
+# One look at the page, taken in one script so that its parts agree: the kernel's state, the
+# widget outputs' text, their figures (decoded or not), the readouts and the error outputs.
+_STATE = """
+const app = window.jupyterapp;
+const w = app && app.shell.currentWidget;
+const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
+const outputs = Array.from(document.querySelectorAll('.jp-OutputArea-output .widget-output'));
+const cells = w && w.content && w.content.widgets ? w.content.widgets : [];
+const code = cells.filter(c => c.model.type === 'code');
+return {
+  idle: !!k && k.connectionStatus === 'connected' && k.status === 'idle',
+  executed: code.length > 0 && code.every(c => c.model.executionCount !== null),
+  outputs: outputs.map(o => ({
+    text: o.innerText,
+    figures: Array.from(o.querySelectorAll('img')).map(i => ({
+      decoded: i.complete && i.naturalWidth > 0, width: i.getBoundingClientRect().width,
+      height: i.getBoundingClientRect().height, src: i.src.length + ':' + i.src.slice(-64)}))})),
+  readouts: Array.from(document.querySelectorAll('.widget-readout')).map(r => r.innerText),
+  images: document.querySelectorAll('.jp-OutputArea-output img').length,
+  errors: Array.from(document.querySelectorAll(
+    "[data-mime-type='application/vnd.jupyter.stderr'], " +
+    "[data-mime-type='application/vnd.jupyter.error']")).map(e => e.innerText)};
+"""
+
+
+class ExplorerPage:
+    """The explorer notebook open in ``driver`` at ``url``: run it, move its noise slider, and
+    wait for the widget's output to show a given update in full."""
+
+    def __init__(self, driver, url):
+        from selenium.webdriver.support.ui import WebDriverWait
+
+        self.driver = driver
+        self.wait = WebDriverWait(driver, TIMEOUT, poll_frequency=0.1)
+        driver.get(url)
+        self.wait.until(lambda d: self.state()["idle"])
+
+    def state(self) -> dict:
+        """The page's state now (see ``_STATE``)."""
+        return self.driver.execute_script(_STATE)
+
+    @staticmethod
+    def shown(state, previous=None):
+        """The widget's output in ``state`` if it shows one update in full: one widget output
+        with its printed solutions and exactly one decoded figure of real size, the kernel idle
+        and every cell executed, and (given ``previous``, an earlier such output) both its text
+        and its figure changed; otherwise None."""
+        if not (state["idle"] and state["executed"] and len(state["outputs"]) == 1):
+            return None
+        output = state["outputs"][0]
+        figures = output["figures"]
+        if not ("first-order sd" in output["text"] and len(figures) == 1
+                and figures[0]["decoded"] and figures[0]["width"] > 500
+                and figures[0]["height"] > 100):
+            return None
+        if previous is not None and (output["text"] == previous["text"]
+                                     or figures[0]["src"] == previous["figures"][0]["src"]):
+            return None
+        return output
+
+    def run_all(self) -> dict:
+        """Run every cell; the widget's first output, once shown in full."""
+        self.driver.execute_script(
+            "window.jupyterapp.commands.execute('notebook:run-all-cells')")
+        return self.wait.until(lambda d: self.shown(self.state()))
+
+    def press(self, key, slider=0):
+        """Focus slider number ``slider`` and press ``key`` (a selenium ``Keys`` value)."""
+        from selenium.webdriver.common.by import By
+
+        handle = self.driver.find_elements(By.CSS_SELECTOR, ".noUi-handle")[slider]
+        handle.click()
+        handle.send_keys(key)
+
+    def wait_for_update(self, previous, readout=None, slider=0) -> dict:
+        """The widget's next output after ``previous``, once shown in full (and, given
+        ``readout``, with slider number ``slider`` reading it)."""
+        def updated(_):
+            state = self.state()
+            if readout is not None and state["readouts"][slider] != readout:
+                return None
+            return self.shown(state, previous)
+        return self.wait.until(updated)
+
+    def settled(self, output, seconds=1.0) -> dict:
+        """The page's state after looking at it for ``seconds`` more, every look required to
+        show ``output`` still: the check (not a wait) that nothing arrives once the update is
+        complete, such as a second figure."""
+        end = time.monotonic() + seconds
+        while True:
+            state = self.state()
+            now = self.shown(state)
+            assert now == output, f"the output changed after it was complete: {now} != {output}"
+            if time.monotonic() > end:
+                return state
+            time.sleep(0.1)
