@@ -10,18 +10,26 @@ Formats (the VGG README files): ``*.P`` a 3x4 camera matrix; ``*.corners`` one `
 per line; ``nview-corners`` one row per 3-D point with, per view, the index of its corner in
 that view's file or ``*`` when not seen; ``p3d`` one ``x y z`` point per line, in the row order
 of ``nview-corners``.
+
+Every file read is listed with its size and SHA-256 in the manifest ``vgg_manifest.csv`` beside
+this module; :func:`load_sequence` checks the files against it on first use
+(:func:`verify_sequence`), so that a truncated or edited copy is named instead of read.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import importlib.resources
 import os
 import pathlib
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["ENVIRONMENT_VARIABLE", "SEQUENCES", "VGGDataMissing", "data_directory",
-           "Sequence", "load_sequence", "read_matches"]
+__all__ = ["ENVIRONMENT_VARIABLE", "SEQUENCES", "VGGDataMissing", "VGGDataCorrupt",
+           "data_directory", "manifest", "verify_sequence", "Sequence", "load_sequence",
+           "read_matches"]
 
 ENVIRONMENT_VARIABLE = "SIXPOINT_VGG_DATA"
 
@@ -41,6 +49,101 @@ SEQUENCES = {
 
 class VGGDataMissing(FileNotFoundError):
     """The VGG data folder is not configured or does not hold the requested sequence."""
+
+
+class VGGDataCorrupt(ValueError):
+    """A file of a VGG sequence is missing, or differs from the manifest in size or SHA-256."""
+
+
+@functools.cache
+def manifest() -> dict:
+    """The manifest: relative path (``sequence/file``) -> ``(size, sha256)`` of every file read.
+
+    Examples
+    --------
+    >>> entries = manifest()
+    >>> len(entries), entries["merton_college_I/p3d"][0]
+    (30, 35133)
+    """
+    text = importlib.resources.files("sixpoint").joinpath("vgg_manifest.csv").read_text()
+    rows = [line.split(",") for line in text.splitlines()
+            if line and not line.startswith("#")][1:]
+    return {path: (int(size), sha256) for path, size, sha256 in rows}
+
+
+def _sha256(path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as file:
+        for block in iter(lambda: file.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+_VERIFIED: set = set()
+
+
+def verify_sequence(name: str, directory=None, entries=None) -> None:
+    """Check every file of sequence ``name`` under ``directory`` against the manifest.
+
+    A folder already verified with the same file sizes and modification times is not hashed
+    again.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`SEQUENCES`.
+    directory : path, optional
+        The data folder; default :func:`data_directory`.
+    entries : dict, optional
+        The manifest to check against (default :func:`manifest`).
+
+    Raises
+    ------
+    VGGDataCorrupt
+        One or more files missing, of the wrong size or with the wrong SHA-256; the message names
+        each one and what differs.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> (folder / "merton_college_I").mkdir()
+    >>> _ = (folder / "merton_college_I" / "p3d").write_text("1 2 3" + chr(10))
+    >>> verify_sequence("merton_college_I", folder, {"merton_college_I/p3d": (7, "0" * 64)})
+    Traceback (most recent call last):
+    ...
+    sixpoint.vgg.VGGDataCorrupt: the merton_college_I sequence differs from the manifest (sixpoint/vgg_manifest.csv): merton_college_I/p3d has 6 bytes, the manifest 7; fetch a fresh copy (python -m sixpoint.study.vgg_data fetch)
+    """
+    root = data_directory() if directory is None else pathlib.Path(directory)
+    entries = manifest() if entries is None else entries
+    mine = sorted(path for path in entries if path.split("/")[0] == name)
+    stats = []
+    for path in mine:
+        try:
+            stat = (root / path).stat()
+            stats.append((path, stat.st_size, stat.st_mtime_ns))
+        except OSError:
+            stats.append((path, None, None))
+    key = (str(root.resolve()), name, tuple(stats), tuple((p, entries[p]) for p in mine))
+    if key in _VERIFIED:
+        return
+    problems = []
+    for path, size, _ in stats:
+        want_size, want_sha = entries[path]
+        if size is None:
+            problems.append(f"{path} is missing")
+        elif size != want_size:
+            problems.append(f"{path} has {size} bytes, the manifest {want_size}")
+        else:
+            found = _sha256(root / path)
+            if found != want_sha:
+                problems.append(f"{path} has the wrong SHA-256 ({found}, the manifest "
+                                f"{want_sha})")
+    if problems:
+        raise VGGDataCorrupt(f"the {name} sequence differs from the manifest "
+                             f"(sixpoint/vgg_manifest.csv): {'; '.join(problems)}; fetch a "
+                             "fresh copy (python -m sixpoint.study.vgg_data fetch)")
+    _VERIFIED.add(key)
 
 
 def data_directory() -> pathlib.Path:
@@ -137,7 +240,7 @@ def _read_matrix(path, columns: int) -> np.ndarray:
     return array
 
 
-def load_sequence(name: str, directory=None) -> Sequence:
+def load_sequence(name: str, directory=None, verify=True) -> Sequence:
     """Load ``"model_house"`` or ``"merton_college_I"`` from the VGG data folder.
 
     Parameters
@@ -146,11 +249,16 @@ def load_sequence(name: str, directory=None) -> Sequence:
         A key of :data:`SEQUENCES`.
     directory : path, optional
         The data folder; default :func:`data_directory` (``$SIXPOINT_VGG_DATA``).
+    verify : bool
+        Check the files against the manifest first (:func:`verify_sequence`); False reads files
+        of the same layout that are not the published ones (e.g. simulated).
 
     Raises
     ------
     VGGDataMissing
         The folder is not configured, or lacks the sequence.
+    VGGDataCorrupt
+        With ``verify``: a file is missing or differs from the manifest.
     ValueError
         Unknown ``name``, or a malformed file (the message names it and the line).
 
@@ -167,6 +275,8 @@ def load_sequence(name: str, directory=None) -> Sequence:
     root = (data_directory() if directory is None else pathlib.Path(directory)) / layout.folder
     if not root.is_dir():
         raise VGGDataMissing(f"{root} does not exist: the {name} sequence is missing")
+    if verify:
+        verify_sequence(name, root.parent)
     stem = lambda suffix: root / f"{layout.prefix}{suffix}"
     cameras = np.stack([_read_matrix(stem(f"{v}.P"), 4) for v in layout.views])
     corners = [_read_matrix(stem(f"{v}.corners"), 2) for v in layout.views]

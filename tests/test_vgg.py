@@ -37,7 +37,7 @@ class TestLoader:
         seen = np.ones((12, 3), bool)
         seen[3, 1] = False
         write_sequence(tmp_path, problem, seen)
-        sequence = vgg.load_sequence("merton_college_I", tmp_path)
+        sequence = vgg.load_sequence("merton_college_I", tmp_path, verify=False)
         assert sequence.cameras.shape == (3, 3, 4) and sequence.matches.shape == (12, 3)
         assert sequence.matches[3, 1] == -1
         assert 3 not in sequence.seen_in([0, 1, 2]) and len(sequence.seen_in([0, 2])) == 12
