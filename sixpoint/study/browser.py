@@ -27,7 +27,13 @@ TIMEOUT = 240
 
 
 def browser_binaries():
-    """``(chromium, chromedriver)`` paths, either None where not found."""
+    """``(chromium, chromedriver)`` paths, either None where not found.
+
+    Examples
+    --------
+    >>> len(browser_binaries())
+    2
+    """
     return (os.environ.get("SIXPOINT_CHROMIUM") or shutil.which("chromium"),
             os.environ.get("SIXPOINT_CHROMEDRIVER") or shutil.which("chromedriver"))
 
@@ -42,7 +48,14 @@ def _free_port():
 def jupyterlab(notebook, folder):
     """A JupyterLab server on a free port serving a copy of ``notebook``, with its configuration,
     runtime, data and workspace folders under ``folder`` and a user's inline backend
-    (``MPLBACKEND`` unset); yields the notebook's URL once the server answers."""
+    (``MPLBACKEND`` unset); yields the notebook's URL once the server answers.
+
+    Examples
+    --------
+    >>> with jupyterlab("notebooks/06_explorer.ipynb", "/tmp/lab") as url:   # doctest: +SKIP
+    ...     print(url.split("?")[0])
+    http://127.0.0.1:.../lab/tree/06_explorer.ipynb
+    """
     folder = Path(folder)
     root = folder / "root"
     root.mkdir(parents=True, exist_ok=True)
@@ -86,7 +99,14 @@ def jupyterlab(notebook, folder):
 
 @contextlib.contextmanager
 def chromium(folder, width=1400, height=2000):
-    """Headless Chromium under ChromeDriver, its profile in ``folder``."""
+    """Headless Chromium under ChromeDriver, its profile in ``folder``.
+
+    Examples
+    --------
+    >>> with chromium("/tmp/profile") as driver:                # doctest: +SKIP
+    ...     page = ExplorerPage(driver, url)
+    ...     first = page.run_all()
+    """
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 

@@ -36,7 +36,18 @@ ARCHIVES = {"model_house": "model_house.tar.gz", "merton_college_I": "merton_col
 
 
 def default_folder() -> pathlib.Path:
-    """``$SIXPOINT_VGG_DATA`` if set, else ``~/.cache/sixpoint/vgg`` (pooch's cache folder)."""
+    """``$SIXPOINT_VGG_DATA`` if set, else ``~/.cache/sixpoint/vgg`` (pooch's cache folder).
+
+    Examples
+    --------
+    >>> import os
+    >>> saved = os.environ.get("SIXPOINT_VGG_DATA")
+    >>> os.environ["SIXPOINT_VGG_DATA"] = "/data/vgg"
+    >>> default_folder().as_posix()
+    '/data/vgg'
+    >>> _ = os.environ.pop("SIXPOINT_VGG_DATA") if saved is None else os.environ.update(
+    ...     SIXPOINT_VGG_DATA=saved)
+    """
     value = os.environ.get(vgg.ENVIRONMENT_VARIABLE)
     if value:
         return pathlib.Path(value)
@@ -96,6 +107,14 @@ def fetch(folder=None, base_url=None, names=tuple(vgg.SEQUENCES), progress=False
         An unknown sequence, or an archive without one of the files the reader needs.
     sixpoint.vgg.VGGDataCorrupt
         A fetched file differs from the manifest.
+
+    Examples
+    --------
+    >>> fetch("/tmp/vgg", names=["wooden_house"])
+    Traceback (most recent call last):
+    ...
+    ValueError: `names` must be among ['merton_college_I', 'model_house'], got ['wooden_house']
+    >>> folder = fetch("~/vgg")                    # doctest: +SKIP
     """
     import pooch
 
@@ -125,7 +144,14 @@ def fetch(folder=None, base_url=None, names=tuple(vgg.SEQUENCES), progress=False
 
 def write_manifest(folder, out=None) -> str:
     """The manifest of the files :func:`sixpoint.vgg.load_sequence` reads from ``folder`` (a copy
-    known to be good), written to ``out`` (default: the package's ``vgg_manifest.csv``)."""
+    known to be good), written to ``out`` (default: the package's ``vgg_manifest.csv``).
+
+    Examples
+    --------
+    >>> text = write_manifest("/data/vgg", "/tmp/manifest.csv")   # doctest: +SKIP
+    >>> text.splitlines()[2]                                       # doctest: +SKIP
+    'path,size,sha256'
+    """
     folder = pathlib.Path(folder)
     lines = ["# The Oxford VGG files sixpoint reads (sixpoint.vgg.load_sequence checks each on "
              "first use).",
@@ -146,6 +172,14 @@ def write_manifest(folder, out=None) -> str:
 
 
 def main(argv=None) -> int:
+    """The command line (see the module docstring); returns the exit code, 2 on an error,
+    which it prints on one line to standard error.
+
+    Examples
+    --------
+    >>> main(["verify", "/nonexistent"])
+    2
+    """
     parser = argparse.ArgumentParser(prog="python -m sixpoint.study.vgg_data",
                                      description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
