@@ -3,7 +3,8 @@
     python tests/stress/under_load.py --repeat 10 -- .venv/bin/python -m pytest tests/test_browser.py
 
 One busy-looping Python process per core (``os.cpu_count()``, or ``--hogs``) is started before
-the first run and killed by its own pid after the last, whatever happens.  Prints one line per run
+the first run and killed by its own pid after the last, whatever happens (an exception, Ctrl-C,
+SIGTERM or SIGHUP).  Prints one line per run
 and ``N passed, N failed`` at the end; exits non-zero if any run failed.
 """
 
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -26,6 +28,10 @@ def main(argv=None) -> int:
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
     if not command:
         parser.error("give the command to run after --")
+    # a SIGTERM (or SIGHUP) ends the runs through the ``finally`` below, so that no busy process
+    # outlives this script
+    for signum in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(signum, lambda number, frame: sys.exit(128 + number))
     hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
             for _ in range(args.hogs)]
     passed = failed = 0
