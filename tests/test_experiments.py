@@ -64,6 +64,18 @@ class TestPaperTables:
             flipped += [(n, r) for r in check.loc[check.sign_flipped, "row"]]
         assert flipped == [(1, "1,4,8"), (5, 5.5)]
 
+    def test_table_six_statistics_leave_out_the_last_two_rows(self):
+        """Erratum: Table VI's printed mean and sigma are those of its first 11 rows; the two
+        rows at camera distance 2 are left out, which the text does not say."""
+        check = paper_tables.table_six_statistics_check()
+        np.testing.assert_allclose(check.loc["mean of the first 11 rows"],
+                                   check.loc["printed mean"], atol=5e-7)
+        assert not np.allclose(check.loc["mean of all 13 rows"], check.loc["printed mean"],
+                               rtol=0.01)
+        np.testing.assert_allclose(check.loc["sd of the first 11 rows"],
+                                   check.loc["printed sigma"], rtol=0.05)
+        assert check.loc["sd of all 13 rows", "alpha"] > 2 * check.loc["printed sigma", "alpha"]
+
     def test_tables_3_to_5_measure_from_truth(self):
         for n in (3, 4):
             assert set(paper_tables.printed_difference_check(n)["matches"]) == {"truth"}

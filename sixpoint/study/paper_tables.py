@@ -7,7 +7,8 @@ import pandas as pd
 
 from .rig import DATA_DIR
 
-__all__ = ["load_paper_table", "printed_difference_check", "scaling_fit"]
+__all__ = ["load_paper_table", "printed_difference_check", "scaling_fit",
+           "table_six_statistics_check"]
 
 PAPER_DIR = DATA_DIR / "paper"
 
@@ -79,3 +80,31 @@ def scaling_fit(noise, deviation) -> dict:
     signs = np.sign(d)
     return {"r2_linear": float(r2["linear"]), "r2_quadratic": float(r2["quadratic"]),
             "sign_changes": int(np.sum(signs[1:] != signs[:-1]))}
+
+
+def table_six_statistics_check() -> pd.DataFrame:
+    """Table VI's printed mean and sigma against the statistics of its rows: of all 13, and of
+    the first 11 (the camera distances above 2).  The printed ones are those of the first 11;
+    the text does not say that the last two rows (distance 2) were left out -- an erratum.
+
+    Examples
+    --------
+    >>> check = table_six_statistics_check()
+    >>> check.loc["printed mean"].round(6).tolist()
+    [3.088353, 1.336426, 0.057904]
+    >>> check.loc["mean of the first 11 rows"].round(6).tolist()
+    [3.088353, 1.336426, 0.057904]
+    >>> check.loc["mean of all 13 rows"].round(3).tolist()
+    [3.405, 1.353, 0.144]
+    """
+    table = load_paper_table(6).set_index("triplet")
+    names = ["alpha", "beta", "gamma"]
+    rows = table[pd.to_numeric(table["camera_distance"], errors="coerce").notna()][names]
+    rows = rows.astype(float)
+    first = rows.iloc[:11]
+    return pd.DataFrame({"printed mean": table.loc["mean", names].astype(float),
+                         "mean of the first 11 rows": first.mean(),
+                         "mean of all 13 rows": rows.mean(),
+                         "printed sigma": table.loc["sigma", names].astype(float),
+                         "sd of the first 11 rows": first.std(ddof=1),
+                         "sd of all 13 rows": rows.std(ddof=1)}).T
