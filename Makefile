@@ -34,9 +34,11 @@ $(STAMP): environment.txt pyproject.toml
 REAL_DATA_NOTEBOOKS := notebooks/05_real_images.ipynb notebooks/07_beyond_the_paper.ipynb
 RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS)),$(NOTEBOOKS))
 
-# The notebooks write disjoint files under figures/, so they run two at a time (2 cores).
+# The crossed search of the noise protocol (figures/noise_readings.csv, read by notebook 08)
+# first; then the notebooks, which write disjoint files under figures/, two at a time (2 cores).
 reproduce: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
+	$(PY) -m sixpoint.study.protocol_search
 	$(MAKE) -j2 $(addprefix execute/,$(RUN_NOTEBOOKS))
 
 execute/%.ipynb: $(STAMP)

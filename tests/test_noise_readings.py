@@ -3,9 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from sixpoint.study import noise_readings, rig_fit
-from sixpoint.study.noise_readings import READINGS, noise_covariance, paper_statistics
-from sixpoint.study.paper_tables import load_paper_table
+from sixpoint.study import rig_fit
+from sixpoint.study.noise_readings import READINGS, noise_covariance
 
 
 def unit(name, draws=2000, seed=0):
@@ -42,32 +41,6 @@ def test_covariance_is_that_of_the_draws(name):
     samples = unit(name, 20000)[:, :3].reshape(20000, -1)
     empirical = np.cov(samples, rowvar=False)
     np.testing.assert_allclose(empirical, noise_covariance(name), atol=0.03)
-
-
-def test_paper_statistics_are_those_of_the_printed_tables():
-    s = paper_statistics()
-    printed = load_paper_table(1).set_index("row").loc["sigma/mean", ["alpha", "beta", "gamma"]]
-    assert s["spread"] == pytest.approx(np.exp(np.mean(np.log(printed.astype(float)))), rel=0.05)
-    assert np.all(s["linearity"][0] > 0.99)                       # Table III is nearly linear
-    assert s["linearity"][1, 2] < 0.8                             # Table IV's gamma is not
-    assert s["deviation"].shape == (3, 6, 3)
-
-
-def test_the_shared_reading_is_far_more_compatible_than_independent_noise():
-    """The headline of notebook 08, on fewer draws: the printed tables are compatible with one
-    perturbation pattern shared by the nine images, not with independent noise per image."""
-    shared = noise_readings.compatibility("shared_scaled", draws=100, rng=1)
-    independent = noise_readings.compatibility("independent_fresh", draws=100, rng=1)
-    assert shared["p_table_one_spread"] > 0.5 > independent["p_table_one_spread"] + 0.45
-    assert shared["p_linearity"] > 0.03 and independent["p_linearity"] == 0
-    assert shared["geomean_ratio"] < independent["geomean_ratio"] / 4
-
-
-def test_compatibility_table_has_the_issue_columns():
-    table = noise_readings.compatibility_table({"today": rig_fit.rig_views()},
-                                               readings=["shared_scaled"], draws=10)
-    assert table.columns.tolist() == ["reading", "rig", "geomean_ratio", "p_linearity",
-                                      "p_table_one_spread", "p_table_one_offset", "p_table_two"]
 
 
 def test_committed_rig_variants_are_in_step_with_the_scan(tmp_path):

@@ -27,8 +27,8 @@ class Exploration:
     figure: object | None
 
 
-def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, focal_px=None,
-            draws=300, rng=0, plot=True, rig="today"):
+def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, focal_px=None,
+            draws=300, rng=0, plot=True, rig="guess_60cm"):
     """Solve one configuration of the nine-view study and report it.
 
     Parameters
@@ -38,7 +38,8 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
     triplet : tuple of 3 ints
         Views 1-9.
     protocol : str
-        ``"paper"`` (one uniform draw scaled by k, seed 1995), ``"monte-carlo"`` (``draws``
+        ``"one_draw"`` (one uniform draw scaled by k, seed 1995, the stand-in for the paper's
+        unknown draw), ``"monte-carlo"`` (``draws``
         independent uniform draws), or a noise reading of notebook 08 (a key of
         :data:`sixpoint.study.noise_readings.READINGS`: one realisation shown, ``draws`` in the
         Monte Carlo).
@@ -66,8 +67,8 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
     from .noise_readings import READINGS
     from .rig_fit import rig_views, variant_overrides
 
-    if protocol not in ("paper", "monte-carlo", *READINGS):
-        raise ValueError(f"`protocol` must be 'paper', 'monte-carlo' or a noise reading "
+    if protocol not in ("one_draw", "monte-carlo", *READINGS):
+        raise ValueError(f"`protocol` must be 'one_draw', 'monte-carlo' or a noise reading "
                          f"{sorted(READINGS)}, got {protocol!r}")
     overrides = variant_overrides(rig)
     if radius_cm is not None:
@@ -89,7 +90,7 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="paper", radius_cm=None, foca
     solutions = pd.DataFrame([{"alpha": s.invariants[0], "beta": s.invariants[1],
                                "gamma": s.invariants[2]} for s in solve_three_views(noisy)])
     monte_carlo = None
-    if protocol != "paper":
+    if protocol != "one_draw":
         inv, counts = closest_in_batch(solve_three_views_batch(noisy_draws), truth)
         monte_carlo = pd.DataFrame(inv, columns=["alpha", "beta", "gamma"]).assign(n_real=counts)
     predicted = (_reading_sd(exact, truth, noise, protocol) if protocol in READINGS
@@ -187,6 +188,6 @@ def widget():
     return widgets.interactive(
         show, noise=widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0),
         triplet=["1,2,3", "4,5,6", "7,8,9", "1,5,9"],
-        protocol=["paper", "monte-carlo", *READINGS], rig=list(load_rigs()),
+        protocol=["one_draw", "monte-carlo", *READINGS], rig=list(load_rigs()),
         radius_cm=widgets.FloatSlider(value=0, min=0, max=500, step=10),
         focal_px=widgets.FloatSlider(value=0, min=0, max=3500, step=100))

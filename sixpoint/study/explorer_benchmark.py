@@ -1,7 +1,7 @@
 """The explorer's responsiveness: ``python -m sixpoint.study.explorer_benchmark``.
 
 Times one update of :func:`sixpoint.study.explorer.explore` at the widget's default settings
-(noise 1.5 px, triplet 1,2,3, the paper's draw, rig ``today``, with its figure), best and median
+(noise 1.5 px, triplet 1,2,3, the paper's draw, rig ``guess_60cm``, with its figure), best and median
 of ``--repeat`` runs, against the goal of 0.3 s; and the same under a Monte Carlo protocol.
 """
 

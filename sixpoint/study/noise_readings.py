@@ -1,16 +1,15 @@
-"""Every reading of the paper's noise protocol, and how compatible the printed tables are with it.
+"""Named readings of the paper's noise protocol, their covariance, and single realisations.
 
 Sec. VI-A says only that the image points "are perturbed by varying levels of noise of uniform
-distribution", "a uniform noise of +-1.5 pixels", "All images points are perturbed".  It leaves
-open whether the nine images' perturbations are independent or shared, whether +-k is the
-half-width or the width, whether coordinates were rounded, whether every point was perturbed, and
-whether each level of Tables III-V is a fresh draw or one draw scaled by the level.  Each
-:class:`NoiseReading` fixes one answer; :func:`realisations` runs the paper's whole experiment
-(Tables I, II and III-V) under it many times, and :func:`compatibility` compares the printed
-tables with those realisations: for each fingerprint the share of realisations at least as
-extreme as the paper (a Monte Carlo p-value), and the overall magnitude of the deviations.
-
-The readings are chosen from the text, never by their fit: every one tried stays in the table.
+distribution", "a uniform noise of +-1.5 pixels", "All images points are perturbed".  A
+:class:`NoiseReading` fixes one answer to each question the text leaves open (the distribution,
++-k as half-width or width, the nine images' perturbations independent or shared, rounding, the
+points perturbed, a fresh draw per level or one scaled draw).  :data:`READINGS` names thirteen
+of them, each one factor away from independent uniform noise (the explorer offers them);
+:mod:`sixpoint.study.protocol_search` crosses every factor and tests the printed tables against
+each reading.  Here: :func:`realisations` of the paper's whole experiment, the first-order
+covariance of a reading (:func:`noise_covariance`, :func:`first_order_table`), and one
+realisation of the tables beside the printed ones (:func:`noise_tables`, :func:`tables_beside`).
 """
 
 from __future__ import annotations
@@ -25,9 +24,8 @@ from .experiments import (NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS, clo
                           exact_views, ground_truth)
 from .paper_tables import load_paper_table
 
-__all__ = ["NoiseReading", "READINGS", "TABLE_NOISE_TRIPLETS", "realisations", "statistics",
-           "paper_statistics", "compatibility", "compatibility_table", "noise_covariance",
-           "first_order_table", "most_compatible", "noise_tables", "verdict", "tables_beside"]
+__all__ = ["NoiseReading", "READINGS", "TABLE_NOISE_TRIPLETS", "realisations", "noise_covariance",
+           "first_order_table", "noise_tables", "tables_beside"]
 
 #: The triplets of Tables III, IV and V.
 TABLE_NOISE_TRIPLETS = ((1, 2, 3), (4, 5, 6), (7, 8, 9))
@@ -92,7 +90,7 @@ class NoiseReading:
 
 
 #: The readings the text allows (see the module docstring); ``independent_scaled`` is this
-#: project's earlier "paper" protocol, ``independent_fresh`` its Monte Carlo.
+#: project's one-draw protocol, ``independent_fresh`` its Monte Carlo.
 READINGS = {r.name: r for r in (
     NoiseReading("independent_fresh", "U(-k, k) on every coordinate, independent views, a fresh "
                  "draw per level", scaled=False),
@@ -163,123 +161,6 @@ def realisations(reading, draws=300, rng=0, views=None, truth=None) -> dict:
             "counts": {label: counts[:, j] for j, label in enumerate(labels)}}
 
 
-def _r2_through_origin(levels, d):
-    """Uncentred R^2 of ``d = b k`` (over the last axis)."""
-    k = np.asarray(levels, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return (d @ k) ** 2 / ((k @ k) * np.sum(d * d, axis=-1))
-
-
-def statistics(tables: dict, truth) -> dict:
-    """The fingerprints of one or many realisations of the tables.
-
-    ``tables`` maps ``"one"`` (..., 7, 3) Table I's closest solutions, ``"two"`` (..., 4, 3) Table
-    II's, ``"noise"`` (..., 3, 6, 3) Tables III-V's (table, level, invariant).  Returns
-    ``linearity`` (..., 2, 3) the through-origin R^2 of Tables III-IV's deviations, ``spread``
-    (...) the geometric mean of Table I's sigma/mean, ``offset`` (...) the relative distance of
-    Table I's mean from the truth, ``table_two`` (...) the geometric mean of the four true roots'
-    standard deviations, and ``deviation`` (..., 3, 6, 3) Tables III-V minus the truth.
-
-    Examples
-    --------
-    >>> from sixpoint.study.experiments import ground_truth
-    >>> truth = ground_truth()
-    >>> s = statistics({"one": np.tile(truth, (7, 1)) + np.arange(7)[:, None] * 1e-3,
-    ...                 "two": np.tile(truth, (4, 1)) + np.arange(4)[:, None] * 1e-3,
-    ...                 "noise": truth + np.array(NOISE_LEVELS)[:, None] * 1e-3 * np.ones((3, 6, 3))},
-    ...                truth)
-    >>> np.round(s["linearity"], 6).tolist()[0]                  # exactly linear in k
-    [1.0, 1.0, 1.0]
-    """
-    truth = np.asarray(truth, dtype=float)
-    one, two, noise = (np.asarray(tables[key], dtype=float) for key in ("one", "two", "noise"))
-    deviation = noise - truth
-    mean = one.mean(axis=-2)
-    spread = np.exp(np.mean(np.log(np.abs(one.std(axis=-2, ddof=1) / mean)), axis=-1))
-    offset = np.linalg.norm(mean - truth, axis=-1) / np.linalg.norm(truth)
-    table_two = np.exp(np.mean(np.log(two.std(axis=-2, ddof=1)), axis=-1))
-    linearity = _r2_through_origin(NOISE_LEVELS, np.swapaxes(deviation[..., :2, :, :], -1, -2))
-    return {"linearity": linearity, "spread": spread, "offset": offset, "table_two": table_two,
-            "deviation": deviation}
-
-
-def paper_statistics() -> dict:
-    """:func:`statistics` of the printed tables (Table II: the four bold, true-root rows).
-
-    Examples
-    --------
-    >>> s = paper_statistics()
-    >>> round(float(s["spread"]), 4), s["linearity"].shape
-    (0.0083, (2, 3))
-    """
-    names = ["alpha", "beta", "gamma"]
-    one = load_paper_table(1).iloc[:7][names].astype(float).to_numpy()
-    two = load_paper_table(2)
-    true_rows = two.loc[[1, 3, 5, 7], names].astype(float).to_numpy()   # bold in the paper
-    noise = np.stack([load_paper_table(n)[names].astype(float).to_numpy() for n in (3, 4, 5)])
-    return statistics({"one": one, "two": true_rows, "noise": noise}, ground_truth())
-
-
-def _simulated_tables(out) -> dict:
-    closest = out["closest"]
-    return {"one": np.stack([closest["one_two", t, _TABLE_I_LEVEL] for t in TABLE_I_TRIPLETS], -2),
-            "two": np.stack([closest["one_two", t, _TABLE_I_LEVEL] for t in TABLE_II_TRIPLETS], -2),
-            "noise": np.stack([np.stack([closest["noise", t, k] for k in NOISE_LEVELS], -2)
-                               for t in TABLE_NOISE_TRIPLETS], -3)}
-
-
-def compatibility(reading, draws=300, rng=0, views=None) -> dict:
-    """How compatible the printed Tables I-V are with ``reading``.
-
-    Each ``p_*`` is the share of ``draws`` realisations at least as extreme as the paper:
-    ``p_linearity``, every one of Tables III-IV's six series at least as linear in k (through-
-    origin R^2); ``p_table_one_spread``, Table I's spread across triplets at most the paper's;
-    ``p_table_one_offset``, its mean at most as far from the truth; ``p_table_two``, the four
-    true roots of Table II agreeing at least as closely.  ``geomean_ratio`` is the geometric
-    mean over the 54 entries of Tables III-V of (median |d| over the draws) / |d printed|.
-    Realisations without a solution in some problem count as not extreme.
-
-    Examples
-    --------
-    >>> c = compatibility("independent_fresh", draws=20)
-    >>> sorted(c)
-    ['geomean_ratio', 'p_linearity', 'p_table_one_offset', 'p_table_one_spread', 'p_table_two']
-    """
-    out = realisations(reading, draws, rng, views)
-    simulated = statistics(_simulated_tables(out), ground_truth())
-    paper = paper_statistics()
-    linear = np.all(simulated["linearity"] >= paper["linearity"], axis=(-2, -1))
-    ratio = np.nanmedian(np.abs(simulated["deviation"]), axis=0) / np.abs(paper["deviation"])
-    return {"geomean_ratio": float(np.exp(np.mean(np.log(ratio)))),
-            "p_linearity": float(np.mean(linear)),
-            "p_table_one_spread": float(np.mean(simulated["spread"] <= paper["spread"])),
-            "p_table_one_offset": float(np.mean(simulated["offset"] <= paper["offset"])),
-            "p_table_two": float(np.mean(simulated["table_two"] <= paper["table_two"]))}
-
-
-def compatibility_table(rigs: dict, readings=None, draws=300, rng=0, progress=None):
-    """:func:`compatibility` of every reading on every rig: one row per reading and rig.
-
-    ``rigs`` maps a rig label to its exact views (9, 6, 2); ``progress`` optionally wraps the
-    loop (a progress bar).  Columns: ``reading``, ``rig``, ``geomean_ratio``, ``p_linearity``,
-    ``p_table_one_spread``, ``p_table_one_offset``, ``p_table_two``.
-
-    Examples
-    --------
-    >>> from sixpoint.study.rig_fit import rig_views
-    >>> table = compatibility_table({"today": rig_views()}, readings=["shared_scaled"], draws=5)
-    >>> table[["reading", "rig"]].values.tolist()
-    [['shared_scaled', 'today']]
-    """
-    readings = list(READINGS) if readings is None else list(readings)
-    pairs = [(name, label) for label in rigs for name in readings]
-    records = []
-    for name, label in (pairs if progress is None else progress(pairs)):
-        records.append({"reading": name, "rig": label,
-                        **compatibility(name, draws, rng, rigs[label])})
-    return pd.DataFrame.from_records(records)
-
-
 def noise_covariance(reading, views: int = 3) -> np.ndarray:
     """Covariance (views*12, views*12) of the unit perturbation of ``views`` images under
     ``reading`` (rounding left out), in the order of ``views.ravel()``; times k^2 at level k.
@@ -332,27 +213,11 @@ def first_order_table(views=None, readings=None, level=1.5, draws=300, rng=0,
             predicted = np.sqrt(np.diag(J @ covariance @ J.T)) * level
             sample = out["noise", t, level]
             robust = 1.4826 * np.nanmedian(np.abs(sample - np.nanmedian(sample, axis=0)), axis=0)
-            records.append({"reading": name, "triplet": ",".join(map(str, t)),
+            records.append({"reading": getattr(name, "name", name),
+                            "triplet": ",".join(map(str, t)),
                             **{f"predicted_sd_{n}": v for n, v in zip("abg", predicted)},
                             **{f"mc_sd_{n}": v for n, v in zip("abg", robust)}})
     return pd.DataFrame.from_records(records)
-
-
-def most_compatible(table: pd.DataFrame) -> pd.Series:
-    """The row of :func:`compatibility_table` with the largest smallest p-value (ties: the
-    geometric-mean ratio nearest 1).
-
-    Examples
-    --------
-    >>> t = pd.DataFrame({"reading": ["a", "b"], "rig": ["r", "r"], "geomean_ratio": [3.0, 9.0],
-    ...                   "p_linearity": [0.2, 0.0], "p_table_one_spread": [0.5, 0.9],
-    ...                   "p_table_one_offset": [0.1, 0.3], "p_table_two": [0.3, 0.4]})
-    >>> most_compatible(t)["reading"]
-    'a'
-    """
-    p = table[["p_linearity", "p_table_one_spread", "p_table_one_offset", "p_table_two"]]
-    key = pd.DataFrame({"p": p.min(axis=1), "ratio": -np.abs(np.log(table["geomean_ratio"]))})
-    return table.loc[key.sort_values(["p", "ratio"], ascending=False, kind="stable").index[0]]
 
 
 def noise_tables(reading, views=None, rng=0) -> dict:
@@ -398,38 +263,6 @@ def _table_two(reading, views, rng) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["triplet", "alpha", "beta", "gamma"])
 
 
-def verdict(table: pd.DataFrame) -> str:
-    """One sentence naming the most compatible reading and rig, with its probabilities and the
-    magnitude it reaches (and whether any reading reaches the paper's).
-
-    Examples
-    --------
-    >>> t = pd.DataFrame({"reading": ["shared_scaled"], "rig": ["today"], "geomean_ratio": [2.0],
-    ...                   "p_linearity": [0.2], "p_table_one_spread": [0.5],
-    ...                   "p_table_one_offset": [0.1], "p_table_two": [0.3]})
-    >>> verdict(t)[:75]
-    "The printed Tables I-V are most compatible with the reading 'shared_scaled'"
-    """
-    best = most_compatible(table)
-    closest = table.loc[np.abs(np.log(table["geomean_ratio"])).idxmin()]
-    magnitude = ("no reading reaches the paper's magnitude: the closest, "
-                 f"{closest['reading']} on rig {closest['rig']}, still gives deviations "
-                 f"{closest['geomean_ratio']:.2f} times the printed ones"
-                 if closest["geomean_ratio"] > 1.5 else
-                 f"{closest['reading']} on rig {closest['rig']} reaches the paper's magnitude "
-                 f"(ratio {closest['geomean_ratio']:.2f})")
-    others = table[(table["reading"] != best["reading"])]
-    others_p = others[["p_linearity", "p_table_one_spread", "p_table_one_offset",
-                       "p_table_two"]].min(axis=1).max()
-    return (f"The printed Tables I-V are most compatible with the reading {best['reading']!r} "
-            f"({READINGS[best['reading']].description}) on rig {best['rig']!r}: p = "
-            f"{best['p_linearity']:.2f} (linearity of Tables III-IV), "
-            f"{best['p_table_one_spread']:.2f} (Table I's spread), "
-            f"{best['p_table_one_offset']:.2f} (Table I's offset), {best['p_table_two']:.2f} "
-            f"(Table II's agreement); every other reading has a smallest p of at most "
-            f"{others_p:.2f}; {magnitude}.")
-
-
 def tables_beside(readings_and_rigs, rigs: dict, rng=0) -> dict:
     """Tables I-V regenerated under each ``(reading, rig)`` pair, beside the printed ones: a
     dict of frames keyed by table (I-V); columns ``(source, value)``, Table II's rows
@@ -438,9 +271,9 @@ def tables_beside(readings_and_rigs, rigs: dict, rng=0) -> dict:
     Examples
     --------
     >>> from sixpoint.study.rig_fit import rig_views
-    >>> frames = tables_beside([("shared_scaled", "today")], {"today": rig_views()})
+    >>> frames = tables_beside([("shared_scaled", "guess")], {"guess": rig_views()})
     >>> frames["III"].columns.get_level_values(0).unique().tolist()
-    ['paper', 'shared_scaled / today']
+    ['paper', 'shared_scaled / guess']
     """
     printed = {"I": load_paper_table(1).iloc[:7].set_index("row")[["alpha", "beta", "gamma"]]
                .astype(float),

@@ -10,7 +10,7 @@ from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
 
 __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
-           "plot_noise_readings"]
+           "plot_search", "plot_entry_bands", "plot_profiles"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -43,7 +43,7 @@ def plot_rig(parameters=None):
 
 def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
     """Error of each invariant against noise for each triplet: the paper's printed values,
-    our "paper"-protocol row, and the Monte Carlo 5-95 % band and median.
+    our one-draw-protocol row, and the Monte Carlo 5-95 % band and median.
 
     Examples
     --------
@@ -183,40 +183,115 @@ def plot_two_view(comparison):
     return figure
 
 
-def plot_noise_readings(table):
-    """Each noise reading's smallest compatibility p-value and magnitude ratio, per rig.
+def plot_search(table, alpha=0.05):
+    """The crossed search at a glance: for each level of each factor (and each rig), the share
+    of readings the selection fingerprints do not reject at ``alpha``, and the largest
+    selection p.
 
-    ``table``: :func:`sixpoint.study.noise_readings.compatibility_table`.
+    ``table``: :func:`sixpoint.study.protocol_search.search`.
 
     Examples
     --------
     >>> import pandas as pd
-    >>> t = pd.DataFrame({"reading": ["a", "a"], "rig": ["r", "s"], "geomean_ratio": [2.0, 3.0],
-    ...                   "p_linearity": [0.1, 0.0], "p_table_one_spread": [0.5, 0.2],
-    ...                   "p_table_one_offset": [0.2, 0.1], "p_table_two": [0.3, 0.0]})
-    >>> [ax.get_xlabel() for ax in plot_noise_readings(t).axes]
-    ['smallest p-value of the four fingerprints', 'median |d| / |d printed| (geometric mean)']
+    >>> from sixpoint.study.protocol_search import FACTORS
+    >>> t = pd.DataFrame({"rig": ["r", "s"], **{f: [v[0], v[-1]] for f, v in FACTORS.items()},
+    ...                   "p_selection": [0.2, 0.01]})
+    >>> len(plot_search(t).axes)
+    8
     """
-    columns = ["p_linearity", "p_table_one_spread", "p_table_one_offset", "p_table_two"]
-    readings = list(dict.fromkeys(table["reading"]))
-    rigs = list(dict.fromkeys(table["rig"]))
-    figure, (left, right) = plt.subplots(1, 2, figsize=(10, 0.35 * len(readings) + 1.5),
-                                         sharey=True)
-    height = 0.8 / len(rigs)
-    y = np.arange(len(readings))
-    for r, rig in enumerate(rigs):
-        rows = table[table["rig"] == rig].set_index("reading").loc[readings]
-        offset = y + (r - (len(rigs) - 1) / 2) * height
-        left.barh(offset, rows[columns].min(axis=1), height, label=rig)
-        right.barh(offset, rows["geomean_ratio"], height, label=rig)
-    left.set_yticks(y, readings)
-    left.invert_yaxis()
-    left.set_xlabel("smallest p-value of the four fingerprints")
-    right.set_xlabel("median |d| / |d printed| (geometric mean)")
-    right.set_xscale("log")
-    right.axvline(1.0, color="k", lw=0.8)
-    left.legend(title="rig", loc="lower right")
-    left.set_title("Compatibility of the printed Tables I-V")
-    right.set_title("Magnitude of Tables III-V")
+    from .protocol_search import FACTORS
+
+    factors = ["rig", *FACTORS]
+    figure, axes = plt.subplots(2, 4, figsize=(13, 5.5))
+    for ax, factor in zip(axes.ravel(), factors):
+        levels = list(dict.fromkeys(table[factor])) if factor == "rig" else list(FACTORS[factor])
+        groups = [table[table[factor] == level]["p_selection"] for level in levels]
+        share = [float(np.mean(g > alpha)) if len(g) else 0.0 for g in groups]
+        best = [float(g.max()) if len(g) else 0.0 for g in groups]
+        y = np.arange(len(levels))
+        ax.barh(y, share, color="tab:blue", label=f"share with p > {alpha:g}")
+        ax.plot(best, y, "k|", markersize=12, label="largest p")
+        ax.set_yticks(y, [str(level) for level in levels], fontsize=8)
+        ax.set_xlim(0, 1)
+        ax.invert_yaxis()
+        ax.set_title(factor, fontsize=9)
+        ax.tick_params(axis="x", labelsize=7)
+    axes.ravel()[0].legend(fontsize=7, loc="lower right")
+    figure.suptitle(f"{len(table)} readings x rigs: the selection fingerprints (Tables I, III, "
+                    "IV), two-sided", fontsize=10)
+    figure.tight_layout()
+    return figure
+
+
+def plot_entry_bands(bands: dict):
+    """log |computed - truth| against the noise level for Tables III-V: the printed values as
+    points over each reading's central 95 % Monte Carlo band.
+
+    ``bands`` maps a label to :func:`sixpoint.study.protocol_search.entry_bands`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> rows = [{"table": t, "row": f"+-{k}", "invariant": n, "printed": 0.5, "abs_low": 1e-3,
+    ...          "abs_high": 1e-1, "printed_abs": 1e-2} for t in ("III", "IV", "V")
+    ...         for k in (0.5, 1.5) for n in NAMES]
+    >>> len(plot_entry_bands({"r": pd.DataFrame(rows)}).axes)
+    9
+    """
+    figure, axes = plt.subplots(3, 3, figsize=(11, 8), sharex=True)
+    colours = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
+    for r, table in enumerate(("III", "IV", "V")):
+        for c, name in enumerate(NAMES):
+            ax = axes[r, c]
+            for (label, frame), colour in zip(bands.items(), colours):
+                rows = frame[(frame["table"] == table) & (frame["invariant"] == name)]
+                k = rows["row"].str.replace("+-", "", regex=False).astype(float)
+                ax.fill_between(k, rows["abs_low"], rows["abs_high"], color=colour, alpha=0.25,
+                                label=label)
+                printed = rows["printed_abs"]
+            ax.plot(k, printed, "ko", markersize=4, label="printed")
+            ax.set_yscale("log")
+            ax.set_title(f"Table {table}, {name}", fontsize=9)
+            ax.tick_params(labelsize=7)
+            if c == 0:
+                ax.set_ylabel("|computed - truth|", fontsize=8)
+            if r == 2:
+                ax.set_xlabel("noise level k (px)", fontsize=8)
+    axes[0, 0].legend(fontsize=7)
+    figure.tight_layout()
+    return figure
+
+
+def plot_profiles(profiles, best=None):
+    """Each fitted rig parameter's profile: the cost (sum of squared residuals) with the
+    parameter held at each value and the others re-fitted; ``best`` (a row of the fit) marks
+    the optimum.
+
+    ``profiles``: :func:`sixpoint.study.rig_centres.profiles`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"parameter": ["a", "a", "b", "b"], "value": [0, 1, 0, 1],
+    ...                   "cost": [3.0, 2.0, 5.0, 2.0]})
+    >>> len(plot_profiles(t).axes)
+    2
+    """
+    names = list(dict.fromkeys(profiles["parameter"]))
+    columns = min(len(names), 5)
+    rows = -(-len(names) // columns)
+    figure, axes = plt.subplots(rows, columns, figsize=(2.6 * columns, 2.3 * rows),
+                                squeeze=False)
+    for ax, name in zip(axes.ravel(), names):
+        profile = profiles[profiles["parameter"] == name]
+        ax.plot(profile["value"], profile["cost"], "o-", markersize=3)
+        if best is not None:
+            ax.plot([best[name]], [best["cost"]], "r*", markersize=9)
+        ax.set_yscale("log")
+        ax.set_title(name, fontsize=8)
+        ax.tick_params(labelsize=7)
+    for ax in axes.ravel()[len(names):]:
+        ax.remove()
+    figure.suptitle("Profiles of the rig fit (cost with one parameter held)", fontsize=10)
     figure.tight_layout()
     return figure

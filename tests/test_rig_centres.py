@@ -1,0 +1,85 @@
+"""The rig's camera centres fitted to Table II and the uniqueness facts: the residuals, the
+committed fit in step with the code, its profiles, and the labelled rig made from it."""
+
+import numpy as np
+import pytest
+
+from sixpoint.study import rig_centres as rc
+from sixpoint.study import rig_fit
+
+THETA = np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 10.0, 10.0, 9.5])
+
+
+def test_noise_free_residuals_see_only_the_centres():
+    """The look-at views the fit uses and the pixel views of a camera with another focal
+    length give the same residuals: only the centres enter."""
+    a = rc.residuals(rc.views(THETA, fill=1.0)[None])
+    b = rc.residuals(rc._look_at_views(THETA[None], 1))
+    c = rc.residuals(rc.views(THETA, fill=0.3)[None])
+    np.testing.assert_allclose(a, b, atol=1e-8)
+    np.testing.assert_allclose(a, c, atol=1e-8)
+
+
+def test_steps_are_sorted_and_shrink():
+    steps = rc._steps(np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 8.0, 12.0, 10.0]))
+    assert steps.tolist() == [12.0, 12.0, 11.0, 10.0, 10.0, 9.0, 8.0, 8.0]
+
+
+def test_in_image_overflow():
+    assert rc.in_image_overflow(THETA[None]).max() == 0.0
+    close = THETA.copy()
+    close[:3] = [40.0, 40.0, 40.0]                  # the arc's centre far from the six points
+    close[3] = 50.0
+    assert rc.in_image_overflow(close[None]).max() > 0.0
+
+
+def test_uniqueness_hinge_counts_mismatches():
+    """The first guess of the rig has three real roots in every triplet: the three triplets
+    the paper prints as unique give positive hinges, the others none."""
+    views = rig_fit.rig_views()
+    spurious, margin = rc._fingerprints(views[None])
+    unique = np.array([rig_fit.UNIQUE[t] for t in rc._TRIPLETS])
+    assert np.all(margin[0] < 0)
+    hinge = rc.residuals(views[None])[0, 12:]
+    assert np.all(hinge[unique] > 0) and np.all(hinge[~unique] == 0)
+
+
+def test_committed_fit_is_in_step():
+    """The stored best's cost is what the code computes, it is a local optimum (a further
+    refinement lowers it by less than 0.1 %), and it lies within the text's bounds."""
+    optima = rc.load_fit()
+    assert optima["cost"].is_monotonic_increasing
+    best = optima.iloc[0]
+    theta, direction = rc._theta(best), int(best["direction"])
+    lower, upper = rc.BOUNDS
+    assert np.all(theta >= lower - 1e-6) and np.all(theta <= upper + 1e-6)
+    cost = float(np.sum(rc._batch_residuals(theta[None], direction) ** 2))
+    assert cost == pytest.approx(best["cost"], rel=1e-4)
+    _, refined = rc._solve(theta, direction, max_nfev=30)
+    assert refined >= best["cost"] * (1 - 1e-3)
+    assert rc._mismatches(theta, direction) == best["unique_mismatches"]
+
+
+def test_committed_profiles_have_their_minimum_at_the_optimum():
+    profiles, best = rc.load_profiles(), rc.load_fit().iloc[0]
+    assert sorted(profiles["parameter"].unique()) == sorted(rc.PARAMETERS)
+    assert profiles["cost"].min() >= best["cost"] * (1 - 1e-3)
+    for name, profile in profiles.groupby("parameter"):
+        at = profile.loc[(profile["value"] - best[name]).abs().idxmin()]
+        assert at["cost"] == pytest.approx(best["cost"], rel=1e-3), name
+
+
+def test_labelled_rig_is_the_fit():
+    """The ``centres_fit`` rig of data/rig/variants.json has the fitted centres."""
+    best = rc.load_fit().iloc[0]
+    theta, direction = rc._theta(best), int(best["direction"])
+    views = rig_fit.load_rigs()["centres_fit"]
+    np.testing.assert_allclose(rc.residuals(views[None]),
+                               rc.residuals(rc._look_at_views(theta[None], direction)), atol=1e-3)
+
+
+def test_describe_agrees_with_the_count():
+    best = rc.load_fit().iloc[0]
+    table = rc.describe(best)
+    facts = table[table["fingerprint"].str.startswith("uniqueness")]
+    assert (~facts["agrees"]).sum() == best["unique_mismatches"]
