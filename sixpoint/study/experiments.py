@@ -2,7 +2,7 @@
 
 Two noise protocols, both seeded through ``rng``:
 
-* ``"paper"`` -- one uniform draw ``U`` in [-1, 1] for all 9 x 6 x 2 image coordinates, scaled by
+* ``"one_draw"`` -- one uniform draw ``U`` in [-1, 1] for all 9 x 6 x 2 image coordinates, scaled by
   the noise level ``k`` (noise = ``k U``).  Tables I and II (at +-1.5) then share their rows
   {1,2,3} and {4,5,6} with the +-1.5 rows of Tables III and IV, as the paper's printed tables do.
 * ``"monte-carlo"`` -- ``draws`` independent uniform draws of +-k px per table cell.
@@ -37,7 +37,7 @@ SIX_POINTS_FILE = DATA_DIR / "six_points.csv"
 TABLE_I_TRIPLETS = ((1, 2, 3), (4, 5, 6), (1, 3, 5), (5, 7, 9), (1, 4, 8), (2, 5, 8), (1, 5, 9))
 TABLE_II_TRIPLETS = ((4, 6, 7), (4, 5, 6), (5, 6, 7), (4, 5, 7))
 NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
-#: Seed of the single "paper" protocol draw used by the notebooks.
+#: Seed of the one-draw protocol (the stand-in for the paper's unknown draw) used by the notebooks.
 PAPER_SEED = 1995
 
 
@@ -75,7 +75,7 @@ def exact_views(cameras=None) -> np.ndarray:
 
 
 def paper_noise(rng=PAPER_SEED, shape=(9, 6, 2)) -> np.ndarray:
-    """The "paper" protocol's unit draw ``U``, uniform in [-1, 1]; noise is ``k U``.
+    """The one-draw protocol's unit draw ``U``, uniform in [-1, 1]; noise is ``k U``.
 
     Examples
     --------
@@ -119,7 +119,7 @@ def solve_closest(views, truth, method=DEFAULT_METHOD):
 
 
 def _paper_protocol_views(noise, draw=None, views=None) -> np.ndarray:
-    """The nine noisy views of the "paper" protocol: exact views + ``noise`` times one draw."""
+    """The nine noisy views of the one-draw protocol: exact views + ``noise`` times one draw."""
     exact = exact_views() if views is None else views
     return exact + noise * (paper_noise() if draw is None else draw)
 
@@ -182,7 +182,7 @@ def table_two(noise=1.5, draw=None, views=None, triplets=TABLE_II_TRIPLETS) -> p
 
 
 def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataFrame:
-    """Tables III-V, "paper" protocol: one draw scaled by each level; ``d_i`` from the truth.
+    """Tables III-V, one-draw protocol: one draw scaled by each level; ``d_i`` from the truth.
 
     Examples
     --------
