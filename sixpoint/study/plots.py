@@ -10,7 +10,7 @@ from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
 
 __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
-           "plot_search", "plot_entry_bands", "plot_profiles"]
+           "plot_search", "plot_entry_bands", "plot_profiles", "plot_table_six"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -293,5 +293,39 @@ def plot_profiles(profiles, best=None):
     for ax in axes.ravel()[len(names):]:
         ax.remove()
     figure.suptitle("Profiles of the rig fit (cost with one parameter held)", fontsize=10)
+    figure.tight_layout()
+    return figure
+
+
+def plot_table_six(bands: dict):
+    """Table VI's error against camera distance: the printed rows as points over each
+    reading's Monte Carlo median and central 95 % band.
+
+    ``bands`` maps a label to :func:`sixpoint.study.table_six.error_bands`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> b = pd.DataFrame({"triplet": ["a", "b"], "camera_distance": [2.0, 12.0],
+    ...                   "printed_error": [0.5, 0.05], "median": [1.0, 0.5], "low": [0.1, 0.05],
+    ...                   "high": [5.0, 2.0]})
+    >>> plot_table_six({"r": b}).axes[0].get_xlabel()
+    'camera distance (about degrees)'
+    """
+    figure, ax = plt.subplots(figsize=(7, 4.2))
+    colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
+    for k, ((label, frame), colour) in enumerate(zip(bands.items(), colours)):
+        x = frame["camera_distance"] + 0.12 * (k - (len(bands) - 1) / 2)
+        ax.errorbar(x, frame["median"], yerr=[frame["median"] - frame["low"],
+                                              frame["high"] - frame["median"]],
+                    fmt="s", color=colour, markersize=4, capsize=2, alpha=0.8, label=label)
+    first = next(iter(bands.values()))
+    ax.plot(first["camera_distance"], first["printed_error"], "ko", markersize=6,
+            label="printed")
+    ax.set_yscale("log")
+    ax.set_xlabel("camera distance (about degrees)")
+    ax.set_ylabel("|computed - truth| (alpha, beta, gamma)")
+    ax.set_title("Table VI: printed errors and each reading's median and 95 % band", fontsize=9)
+    ax.legend(fontsize=7)
     figure.tight_layout()
     return figure
