@@ -119,3 +119,19 @@ def test_batched_jacobian_agrees_with_scalar_central_differences():
         scalar[:, k] = (plus - minus) / (2 * step)
     batched = invariant_jacobian(views, truth, step=step)
     np.testing.assert_allclose(batched, scalar, rtol=1e-6, atol=1e-6 * np.abs(scalar).max())
+
+
+def test_angle_error_stays_finite_near_the_plane_at_infinity():
+    """Near T = 0 the invariants blow up and so does their relative error; the angle between
+    the homogeneous points does not: +-100 are the same point nearly at infinity."""
+    from sixpoint.study.real_data import angle_error
+    known, computed = np.array([100.0, 0.0, 0.0]), np.array([-100.0, 0.0, 0.0])
+    assert np.linalg.norm(computed - known) / np.linalg.norm(known) == 2.0
+    assert angle_error(known, computed) < 1.2
+    assert angle_error([0.5, 1.0, 2.0], [0.5, 1.0, 2.0]) == 0.0
+
+
+def test_the_papers_table_seven_errors():
+    errors = paper_tables.table_seven_errors()
+    assert len(errors) == 7 and errors["rel_error"].max() < 0.1
+    assert errors["angle_deg"].median() < 1.0

@@ -8,7 +8,8 @@ import pandas as pd
 from .rig import DATA_DIR
 
 __all__ = ["load_paper_table", "printed_difference_check", "scaling_fit",
-           "table_six_statistics_check"]
+           "table_six_statistics_check",
+           "table_seven_errors"]
 
 PAPER_DIR = DATA_DIR / "paper"
 
@@ -108,3 +109,27 @@ def table_six_statistics_check() -> pd.DataFrame:
                          "printed sigma": table.loc["sigma", names].astype(float),
                          "sd of the first 11 rows": first.std(ddof=1),
                          "sd of all 13 rows": rows.std(ddof=1)}).T
+
+
+def table_seven_errors() -> pd.DataFrame:
+    """The paper's own errors in Table VII: per set, the relative error of the computed
+    invariants against the known ones (``|computed - known| / |known|``, as this project
+    measures its Table VII analogue) and the angle between their homogeneous points (degrees,
+    :func:`sixpoint.study.real_data.angle_error`).
+
+    Examples
+    --------
+    >>> errors = table_seven_errors()
+    >>> len(errors), round(float(errors["rel_error"].median()), 3)
+    (7, 0.025)
+    """
+    from .real_data import angle_error
+
+    table = load_paper_table(7)
+    known = table[["known_alpha", "known_beta", "known_gamma"]].astype(float).to_numpy()
+    computed = table[["computed_alpha", "computed_beta", "computed_gamma"]].astype(float).to_numpy()
+    return pd.DataFrame({"set": table["set"],
+                         "rel_error": np.linalg.norm(computed - known, axis=1)
+                         / np.linalg.norm(known, axis=1),
+                         "angle_deg": angle_error(known, computed),
+                         "unique": table["computed_unique"].astype(bool)})

@@ -10,7 +10,8 @@ from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
 
 __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
-           "plot_search", "plot_entry_bands", "plot_profiles", "plot_table_six"]
+           "plot_search", "plot_entry_bands", "plot_profiles", "plot_table_six",
+           "plot_table_seven"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -327,5 +328,41 @@ def plot_table_six(bands: dict):
     ax.set_ylabel("|computed - truth| (alpha, beta, gamma)")
     ax.set_title("Table VI: printed errors and each reading's median and 95 % band", fontsize=9)
     ax.legend(fontsize=7)
+    figure.tight_layout()
+    return figure
+
+
+def plot_table_seven(tables: dict, paper):
+    """Known against computed invariants for every set of six points: each labelled Table VII
+    analogue (``tables``: :func:`sixpoint.study.real_data.table_seven`) and the paper's seven
+    sets (``paper``: its printed Table VII), on a symmetric-log scale.
+
+    Examples
+    --------
+    >>> from sixpoint.study.paper_tables import load_paper_table
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"alpha": [0.5], "beta": [1.0], "gamma": [2.0], "computed_alpha": [0.6],
+    ...                   "computed_beta": [1.1], "computed_gamma": [1.9]})
+    >>> len(plot_table_seven({"t": t}, load_paper_table(7)).axes)
+    3
+    """
+    figure, axes = plt.subplots(1, 3, figsize=(12, 4))
+    for ax, name in zip(axes, NAMES):
+        for label, table in tables.items():
+            ax.plot(table[name], table[f"computed_{name}"], ".", markersize=3, alpha=0.5,
+                    label=label)
+        ax.plot(paper[f"known_{name}"], paper[f"computed_{name}"], "ko", markersize=5,
+                label="paper (wooden house)")
+        low = min(ax.get_xlim()[0], ax.get_ylim()[0])
+        high = max(ax.get_xlim()[1], ax.get_ylim()[1])
+        ax.plot([low, high], [low, high], "k-", lw=0.6)
+        ax.set_xscale("symlog", linthresh=1.0)
+        ax.set_yscale("symlog", linthresh=1.0)
+        ax.set_xlabel(f"known {name}", fontsize=8)
+        ax.set_ylabel(f"computed {name}", fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[0].legend(fontsize=6, markerscale=2)
+    figure.suptitle("Table VII: known against computed invariants, every set of six points",
+                    fontsize=10)
     figure.tight_layout()
     return figure

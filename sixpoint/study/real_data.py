@@ -27,7 +27,8 @@ from ..solve import solve_three_views
 
 __all__ = ["best_reconstruction", "conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
            "simulated_sequence",
-           "reconstruction_study", "epipolar_study", "model_check"]
+           "reconstruction_study", "epipolar_study", "model_check",
+           "hand_rule_reference", "angle_error", "reference_rules"]
 
 
 def _unit_rows(points):
@@ -81,11 +82,95 @@ def choose_reference_points(sequence, views, samples=4000, rng=0) -> np.ndarray:
     return np.sort(best)
 
 
+def hand_rule_reference(sequence, views) -> np.ndarray:
+    """Five reference points (indices into ``sequence.points``) by a rule a reader can apply by
+    hand to the given 3-D structure of the points seen in all of ``views``: the point farthest
+    from their centroid; the point farthest from it; the point farthest from the line of the
+    two; the point farthest from the plane of the three; and the fifth that keeps every four of
+    the five farthest from a common plane (the largest smallest normalised determinant).
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=30)
+    >>> len(set(hand_rule_reference(sequence, (0, 1, 2)).tolist()))
+    5
+    """
+    seen = sequence.seen_in(views)
+    X = sequence.points[seen]
+    chosen = [int(np.argmax(np.linalg.norm(X - X.mean(axis=0), axis=1)))]
+    chosen.append(int(np.argmax(np.linalg.norm(X - X[chosen[0]], axis=1))))
+    direction = X[chosen[1]] - X[chosen[0]]
+    direction /= np.linalg.norm(direction)
+    offset = X - X[chosen[0]]
+    chosen.append(int(np.argmax(np.linalg.norm(offset - np.outer(offset @ direction, direction),
+                                               axis=1))))
+    normal = np.cross(X[chosen[1]] - X[chosen[0]], X[chosen[2]] - X[chosen[0]])
+    chosen.append(int(np.argmax(np.abs(offset @ normal))))
+    scores = np.full(len(X), -1.0)
+    for k in range(len(X)):
+        if k not in chosen:
+            space = _unit_rows(X[chosen + [k]])
+            scores[k] = min(abs(np.linalg.det(space[list(q)]))
+                            for q in itertools.combinations(range(5), 4))
+    chosen.append(int(np.argmax(scores)))
+    return np.sort(seen[chosen])
+
+
+def angle_error(known, computed) -> np.ndarray:
+    """The angle (degrees) between the homogeneous points ``(alpha, beta, gamma, 1)`` of known
+    and computed invariants (..., 3), up to sign: a measure that stays finite where ``T`` is
+    near 0 and the invariants themselves, and so their relative error, blow up.
+
+    Examples
+    --------
+    >>> round(float(angle_error([1e6, 0.0, 0.0], [2e6, 0.0, 0.0])), 3)    # both near infinity
+    0.0
+    >>> round(float(angle_error([0.0, 0.0, 0.0], [1.0, 0.0, 0.0])), 1)
+    45.0
+    """
+    def unit(v):
+        v = np.asarray(v, float)
+        h = np.concatenate([v, np.ones(v.shape[:-1] + (1,))], axis=-1)
+        h = np.where(np.isinf(h), np.sign(h), h)
+        return h / np.linalg.norm(h, axis=-1, keepdims=True)
+    cosine = np.abs(np.sum(unit(known) * unit(computed), axis=-1))
+    return np.degrees(np.arccos(np.clip(cosine, 0.0, 1.0)))
+
+
+def reference_rules(sequences: dict, cases) -> tuple:
+    """Table VII under both rules for the five reference points, per case ``(name, views)``:
+    the conditioning search (:func:`choose_reference_points`) and the rule by hand
+    (:func:`hand_rule_reference`).  Returns a summary frame (one row per case and rule: the
+    reference, its :func:`conditioning` and :func:`summarize`) and the tables keyed by
+    ``(name, views, rule)``.
+
+    Examples
+    --------
+    >>> sequence = simulated_sequence(n_points=20)
+    >>> summary, tables = reference_rules({"sim": sequence}, [("sim", (0, 1, 2))])
+    >>> summary.index.tolist()
+    ['sim (0, 1, 2) / conditioning search', 'sim (0, 1, 2) / by hand']
+    """
+    rows, tables = {}, {}
+    for name, views in cases:
+        sequence = sequences[name]
+        for rule, reference in (("conditioning search", choose_reference_points(sequence, views)),
+                                ("by hand", hand_rule_reference(sequence, views))):
+            table = tables[name, views, rule] = table_seven(sequence, views, reference)
+            rows[f"{name} {views} / {rule}"] = {
+                "reference": [int(r) for r in reference],
+                "conditioning": conditioning(sequence.points[reference],
+                                             sequence.tracks(views, reference)),
+                **summarize(table)}
+    return pd.DataFrame(rows).T, tables
+
+
 def table_seven(sequence, views, reference) -> pd.DataFrame:
     """Table VII analogue: each other point seen in ``views`` as the sixth.
 
     Columns: ``sixth`` (point index), known ``alpha, beta, gamma`` from the given 3-D points,
-    ``computed_*`` (the closest real solution), ``unique``, ``n_real`` and ``rel_error``.
+    ``computed_*`` (the closest real solution), ``unique``, ``n_real``, ``rel_error`` and
+    ``angle_deg`` (:func:`angle_error`).
 
     Examples
     --------
@@ -108,14 +193,16 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
                         "computed_beta": closest[1], "computed_gamma": closest[2],
                         "unique": bool(count == 1), "n_real": int(count),
                         "rel_error": float(np.linalg.norm(closest - known[n])
-                                           / np.linalg.norm(known[n]))})
+                                           / np.linalg.norm(known[n])),
+                        "angle_deg": float(angle_error(known[n], closest))})
     table = pd.DataFrame.from_records(records)
     table.attrs["reference"] = [int(r) for r in reference]
     return table
 
 
 def summarize(table: pd.DataFrame) -> dict:
-    """Median relative error, share within 10 % and 1 %, share unique, number of sets.
+    """Median relative error, share within 10 % and 1 %, median angle error (degrees), share
+    unique, number of sets.
 
     Examples
     --------
@@ -127,6 +214,7 @@ def summarize(table: pd.DataFrame) -> dict:
     error = table["rel_error"].to_numpy()
     return {"sets": len(table), "median_rel_error": float(np.nanmedian(error)),
             "within_10pct": float(np.mean(error < 0.1)), "within_1pct": float(np.mean(error < 0.01)),
+            "median_angle_deg": float(np.nanmedian(table["angle_deg"])),
             "unique_share": float(table["unique"].mean())}
 
 
