@@ -11,11 +11,12 @@ THETA = np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 10.0, 10.0, 9.5])
 
 
 def test_noise_free_residuals_see_only_the_centres():
-    """The look-at views the fit uses and the pixel views of a camera with another focal
-    length give the same residuals: only the centres enter."""
-    a = rc.residuals(rc.views(THETA, fill=1.0)[None])
+    """The look-at views the fit uses and the labelled rig's pixel views, at two focal
+    lengths, give the same residuals: only the centres enter."""
+    overrides = rc.rig_overrides({**dict(zip(rc.PARAMETERS, THETA)), "direction": 1})
+    a = rc.residuals(rig_fit.rig_views(**overrides)[None])
     b = rc.residuals(rc._look_at_views(THETA[None], 1))
-    c = rc.residuals(rc.views(THETA, fill=0.3)[None])
+    c = rc.residuals(rig_fit.rig_views(**{**overrides, "focal_px": 300.0})[None])
     np.testing.assert_allclose(a, b, atol=1e-8)
     np.testing.assert_allclose(a, c, atol=1e-8)
 

@@ -93,23 +93,21 @@ def claim_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=None) -
                  f"order with the median relative error: {rho:.2f} (helps: below -0.3); "
                  "medians " + ", ".join(f"{v:.3g}" for v in one)))
 
-    rows.append(("first_order", *_first_order(views, reading, draws, rng)))
+    rows.append(("first_order", *_first_order(views, reading, sample)))
     return pd.DataFrame([{"claim": c, "holds": h, "evidence": e} for c, h, e in rows])
 
 
-def _first_order(views, reading, draws, rng, level=0.5):
-    """Predicted against Monte Carlo robust sd at +-0.5 px on Tables III-V's triplets."""
-    from .noise_readings import realisations
-
-    noise = reading.noise()
-    covariance = noise_covariance(noise)
-    out = realisations(noise, draws, rng, views)["closest"]
+def _first_order(views, reading, sample, level=0.5):
+    """Predicted against Monte Carlo robust sd at +-0.5 px on Tables III-V's triplets, the
+    Monte Carlo from ``sample`` (:func:`sixpoint.study.protocol_search.simulate`)."""
+    covariance = noise_covariance(reading.noise())
+    at = NOISE_LEVELS.index(level)
     ratios = []
-    for t in TABLE_NOISE_TRIPLETS:
+    for i, t in enumerate(TABLE_NOISE_TRIPLETS):
         J = invariant_jacobian(views[[v - 1 for v in t]], ground_truth())
         predicted = np.sqrt(np.diag(J @ covariance @ J.T)) * level
-        sample = out["noise", t, level]
-        robust = 1.4826 * np.nanmedian(np.abs(sample - np.nanmedian(sample, axis=0)), axis=0)
+        values = sample["noise"][:, i, at]
+        robust = 1.4826 * np.nanmedian(np.abs(values - np.nanmedian(values, axis=0)), axis=0)
         ratios.append(predicted / robust)
     ratios = np.array(ratios)
     holds = bool(reading.rounding == "none" and np.all(np.abs(np.log(ratios)) < np.log(1.25)))

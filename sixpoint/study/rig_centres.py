@@ -37,12 +37,11 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from ..kernel import invariants_of_points, kernel_layout, solve_kernel
-from ..simulation import look_at_camera, project
 from .experiments import ground_truth, paper_points
 from .rig import DATA_DIR
 from .rig_fit import SPURIOUS_TRIPLETS, UNIQUE, _printed_spurious
 
-__all__ = ["PARAMETERS", "BOUNDS", "MARGIN", "UNIQUENESS_WEIGHT", "centres", "views",
+__all__ = ["PARAMETERS", "BOUNDS", "MARGIN", "UNIQUENESS_WEIGHT", "centres",
            "residuals", "fit", "profiles", "describe", "rig_overrides", "spurious_table",
            "RELAXED_BOUNDS", "FIT_FILE", "PROFILES_FILE", "FIT_SETTINGS", "write_fit", "load_fit", "load_profiles",
            "identifiability", "focal_range", "in_image_overflow", "IN_IMAGE_WEIGHT", "PROFILE_STEPS", "improved_profiles", "refine_committed", "main"]
@@ -96,25 +95,6 @@ def centres(theta, direction=1) -> np.ndarray:
     offset = np.stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
                        np.broadcast_to(np.sin(elevation), azimuth.shape)], axis=-1)
     return theta[..., None, :3] + radius[..., None] * offset
-
-
-def views(theta, direction=1, fill=1.0) -> np.ndarray:
-    """Exact views (9, 6, 2) of the six points from the rig ``theta`` (one set of parameters),
-    every camera looking at the arc's centre, with the focal length at which a 50 cm object at
-    the arc's radius spans ``fill`` of the 512 px image.
-
-    Examples
-    --------
-    >>> theta = np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 10.0, 10.0, 9.5])
-    >>> views(theta).shape
-    (9, 6, 2)
-    """
-    theta = np.asarray(theta, float)
-    focal = fill * 512 * theta[3] / 50.0
-    K = np.array([[focal, 0, 256.0], [0, focal, 256.0], [0, 0, 1.0]])
-    cameras = np.array([look_at_camera(c, theta[:3], (0.0, 0.0, 1.0), K)
-                        for c in centres(theta, direction)])
-    return project(cameras, paper_points())
 
 
 @functools.cache
@@ -427,12 +407,17 @@ def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE):
             optima, table = improved_profiles(optima)
         text[label] = {
             "bounds": [list(map(float, b)) for b in bounds],
-            "optima": [{k: (int(v) if k in ("direction", "unique_mismatches") else
-                            round(float(v), 6)) for k, v in row.items()}
-                       for row in optima.to_dict("records")]}
+            "optima": _records(optima)}
     pathlib.Path(fit_path).write_text(json.dumps(text, indent=1) + "\n")
     pathlib.Path(profiles_path).write_text(table.round(6).to_csv(index=False,
                                                                   lineterminator="\n"))
+
+
+def _records(optima):
+    """The optima as JSON records: integers for the direction and the mismatch count, six
+    decimals for the rest."""
+    return [{k: (int(v) if k in ("direction", "unique_mismatches") else round(float(v), 6))
+             for k, v in row.items()} for row in optima.to_dict("records")]
 
 
 def improved_profiles(optima, rounds=5):
@@ -470,9 +455,7 @@ def refine_committed(fit_path=FIT_FILE, profiles_path=PROFILES_FILE) -> None:
     """
     text = json.loads(pathlib.Path(FIT_FILE).read_text())
     optima, table = improved_profiles(load_fit())
-    text["text"]["optima"] = [{k: (int(v) if k in ("direction", "unique_mismatches") else
-                                   round(float(v), 6)) for k, v in row.items()}
-                              for row in optima.to_dict("records")]
+    text["text"]["optima"] = _records(optima)
     pathlib.Path(fit_path).write_text(json.dumps(text, indent=1) + "\n")
     pathlib.Path(profiles_path).write_text(table.round(6).to_csv(index=False,
                                                                   lineterminator="\n"))
