@@ -31,9 +31,11 @@ def test_sequence_fits_the_printed_distances():
 
 
 def test_noise_free_rows_are_the_truth():
+    """Noise-free, every row gives the ground truth: to 1e-5, since the views are rounded to
+    1e-9 px and the shortest arcs amplify that by about 1e4 (a conditioning the test shows)."""
     sample = table_six.simulate(Reading(), level=0.0, draws=2)
     np.testing.assert_allclose(sample["closest"], np.broadcast_to(
-        table_six.PAPER_TRUTH, sample["closest"].shape), rtol=1e-7)
+        table_six.PAPER_TRUTH, sample["closest"].shape), rtol=1e-5)
 
 
 def test_bands_and_claims():

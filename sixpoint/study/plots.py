@@ -16,6 +16,17 @@ __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
 NAMES = ("alpha", "beta", "gamma")
 
 
+def _significant(values, digits=2):
+    """``values`` rounded to ``digits`` significant digits: Monte Carlo bands are drawn to the
+    digits the computation determines, so that a realisation classified differently by another
+    numeric back-end does not move a pixel."""
+    values = np.asarray(values, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = 10.0 ** (np.floor(np.log10(np.abs(values))) - digits + 1)
+        return np.where(np.isfinite(scale) & (scale > 0), np.round(values / scale) * scale,
+                        values)
+
+
 def plot_rig(parameters=None):
     """The nine camera centres, their viewing directions and the six points, in 3-D.
 
@@ -247,8 +258,8 @@ def plot_entry_bands(bands: dict):
             for (label, frame), colour in zip(bands.items(), colours):
                 rows = frame[(frame["table"] == table) & (frame["invariant"] == name)]
                 k = rows["row"].str.replace("+-", "", regex=False).astype(float)
-                ax.fill_between(k, rows["abs_low"], rows["abs_high"], color=colour, alpha=0.25,
-                                label=label)
+                ax.fill_between(k, _significant(rows["abs_low"]), _significant(rows["abs_high"]),
+                                color=colour, alpha=0.25, label=label)
                 printed = rows["printed_abs"]
             ax.plot(k, printed, "ko", markersize=4, label="printed")
             ax.set_yscale("log")
@@ -317,8 +328,8 @@ def plot_table_six(bands: dict):
     colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
     for k, ((label, frame), colour) in enumerate(zip(bands.items(), colours)):
         x = frame["camera_distance"] + 0.12 * (k - (len(bands) - 1) / 2)
-        ax.errorbar(x, frame["median"], yerr=[frame["median"] - frame["low"],
-                                              frame["high"] - frame["median"]],
+        median, low, high = (_significant(frame[c]) for c in ("median", "low", "high"))
+        ax.errorbar(x, median, yerr=[median - low, high - median],
                     fmt="s", color=colour, markersize=4, capsize=2, alpha=0.8, label=label)
     first = next(iter(bands.values()))
     ax.plot(first["camera_distance"], first["printed_error"], "ko", markersize=6,

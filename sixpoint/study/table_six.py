@@ -11,9 +11,9 @@ between its views) and the computed invariants, against the ground truth (3.1550
   as the basis, and the sixth point placed through the Appendix's collineation so that the
   invariants are exactly the printed ground truth (:func:`choose_basis` picks the five corners
   that put it nearest to a corner of the cubes);
-* :func:`azimuths`: the 24 viewing directions on a circle of 2 m, their steps fitted by least
-  squares to the printed camera distances (each triplet's mean step between its views), within
-  0.5-2 degrees;
+* :func:`azimuths`: the 24 viewing directions on a circle of 2 m, their steps fitted by bounded
+  linear least squares to the printed camera distances (each triplet's mean step between its
+  views), within 0.5-2 degrees, with a weak pull towards 1.5 degrees that makes the fit unique;
 * :data:`PORTIONS`: the image the object fills, read as a quarter of the area (256 px across)
   or a quarter of the width (128 px across);
 * :func:`table_bands`: every printed entry beside its central 95 % Monte Carlo band under a
@@ -132,19 +132,29 @@ def _printed():
     return table[pd.to_numeric(table["camera_distance"], errors="coerce").notna()]
 
 
+#: Weight of the pull of every step towards 1.5 degrees, which makes the fit unique (23 steps
+#: against 13 printed distances) and so the same on every machine.
+_STEP_PRIOR = 1e-2
+
+
 @functools.cache
 def _fitted_steps():
+    """The 23 steps (degrees) by bounded linear least squares: each printed triplet's mean
+    step between its views against its camera distance, plus a weak pull towards 1.5 degrees;
+    rounded to 1e-6 degrees."""
     distances = _printed()["camera_distance"].astype(float).to_numpy()
-    def residuals(steps):
-        angle = np.concatenate([[0.0], np.cumsum(steps)])
-        return np.array([(angle[t[2] - 1] - angle[t[0] - 1]) / 2 for t in TRIPLETS]) - distances
-    fit = optimize.least_squares(residuals, np.full(23, 1.5), bounds=(0.5, 2.0))
-    return tuple(fit.x), tuple(residuals(fit.x))
+    A = np.zeros((len(TRIPLETS), 23))
+    for row, t in enumerate(TRIPLETS):
+        A[row, t[0] - 1:t[2] - 1] = 0.5                  # (angle[t3] - angle[t1]) / 2
+    system = np.vstack([A, _STEP_PRIOR * np.eye(23)])
+    target = np.concatenate([distances, np.full(23, _STEP_PRIOR * 1.5)])
+    steps = np.round(optimize.lsq_linear(system, target, bounds=(0.5, 2.0), tol=1e-12).x, 6)
+    return tuple(steps), tuple(A @ steps - distances)
 
 
 def azimuths() -> np.ndarray:
     """The 24 azimuths (deg) whose steps (0.5-2 degrees) best fit the printed camera
-    distances, each triplet's mean step between its views (least squares).
+    distances, each triplet's mean step between its views (see :func:`distance_residuals`).
 
     Examples
     --------
@@ -189,8 +199,10 @@ def views(portion="quarter of the area") -> np.ndarray:
     centres = target + _RADIUS_CM * np.column_stack([
         np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
         np.full_like(azimuth, np.sin(elevation))])
-    return project(np.array([look_at_camera(c, target, calibration=K) for c in centres]),
-                   points)
+    # rounded to 1e-9 px: the projection's last bits differ between numeric back-ends, and
+    # the near-degenerate triplets of a short arc amplify them
+    return np.round(project(np.array([look_at_camera(c, target, calibration=K)
+                                      for c in centres]), points), 9)
 
 
 def simulate(reading, portion="quarter of the area", level=1.0, draws=1000, rng=0,
