@@ -162,7 +162,7 @@ def reference_rules(sequences: dict, cases) -> tuple:
                 "conditioning": conditioning(sequence.points[reference],
                                              sequence.tracks(views, reference)),
                 **summarize(table)}
-    return pd.DataFrame(rows).T, tables
+    return pd.DataFrame(rows).T.infer_objects(), tables
 
 
 def table_seven(sequence, views, reference) -> pd.DataFrame:
