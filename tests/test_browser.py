@@ -47,7 +47,7 @@ def test_explorer_runs_in_jupyterlab(page, tmp_path):
     assert len(moved["figures"]) == 1 and moved["figures"][0]["width"] > 500
     assert "alpha" in moved["text"] and "first-order sd" in moved["text"]
     assert not state["errors"], state["errors"]
-    assert state["images"] == 1, f"{state['images']} figures in the page's outputs"
+    assert state["images"] == 1, f"{state['images']} figures in the widget's cell"
 
 
 def test_shown_requires_one_decoded_figure_and_a_change():

@@ -61,3 +61,32 @@ def test_every_module_function_has_a_runnable_example(name, function):
     if name in UNDOCUMENTED_BY_EXAMPLE:
         pytest.skip("documented elsewhere")
     assert ">>>" in (function.__doc__ or ""), f"{name} has no Examples section"
+
+
+class TestExplorerFigure:
+    def test_updated_in_place(self):
+        """Updates change the artists' data, not the figure: the same axes and artists, and
+        each image panel's offsets drawn magnified."""
+        from sixpoint.study.explorer import OFFSET_MAGNIFICATION, ExplorerFigure
+        from sixpoint.study.protocol_search import Reading
+        figure = ExplorerFigure()
+        first = explore(noise=0.5, triplet=(1, 2, 3), reading=Reading(), draws=20, plot=False)
+        figure.update(first)
+        artists = [len(ax.get_children()) for ax in figure.figure.axes]
+        second = explore(noise=4.5, triplet=(4, 5, 6), reading=Reading(views="shared"), draws=20,
+                         plot=False)
+        figure.update(second)
+        assert [len(ax.get_children()) for ax in figure.figure.axes] == artists
+        quiver = figure.offsets[0]
+        np.testing.assert_allclose(np.column_stack([quiver.U, quiver.V]),
+                                   OFFSET_MAGNIFICATION * (second.noisy[0] - second.exact[0]))
+        assert figure.png()[:4] == b"\x89PNG"
+
+    def test_printed_entry_beside_the_band(self):
+        from sixpoint.study.explorer import summary
+        from sixpoint.study.protocol_search import Reading
+        out = explore(noise=2.5, triplet=(7, 8, 9), reading=Reading(views="shared"), draws=50,
+                      plot=False)
+        assert out.printed["table"] == "V" and len(out.printed["value"]) == 3
+        assert "Table V prints" in summary(out) and "inside:" in summary(out)
+        assert explore(noise=2.5, triplet=(1, 5, 9), plot=False).printed is None

@@ -128,7 +128,8 @@ def chromium(folder, width=1400, height=2000):
 
 
 # One look at the page, taken in one script so that its parts agree: the kernel's state, the
-# widget outputs' text, their figures (decoded or not), the readouts and the error outputs.
+# widget outputs' text, their figures (decoded or not), the readouts, the images anywhere in the
+# widget's cell (a figure shown twice would be one more) and the error outputs.
 _STATE = """
 const app = window.jupyterapp;
 const w = app && app.shell.currentWidget;
@@ -145,7 +146,8 @@ return {
       decoded: i.complete && i.naturalWidth > 0, width: i.getBoundingClientRect().width,
       height: i.getBoundingClientRect().height, src: i.src.length + ':' + i.src.slice(-64)}))})),
   readouts: Array.from(document.querySelectorAll('.widget-readout')).map(r => r.innerText),
-  images: document.querySelectorAll('.jp-OutputArea-output img').length,
+  images: outputs.length === 1 && outputs[0].closest('.jp-Cell')
+    ? outputs[0].closest('.jp-Cell').querySelectorAll('.jp-OutputArea-output img').length : -1,
   errors: Array.from(document.querySelectorAll(
     "[data-mime-type='application/vnd.jupyter.stderr'], " +
     "[data-mime-type='application/vnd.jupyter.error']")).map(e => e.innerText)};
@@ -154,13 +156,14 @@ return {
 
 class ExplorerPage:
     """The explorer notebook open in ``driver`` at ``url``: run it, move its noise slider, and
-    wait for the widget's output to show a given update in full."""
+    wait for the widget's output to show a given update in full (looking every ``poll``
+    seconds)."""
 
-    def __init__(self, driver, url):
+    def __init__(self, driver, url, poll=0.1):
         from selenium.webdriver.support.ui import WebDriverWait
 
         self.driver = driver
-        self.wait = WebDriverWait(driver, TIMEOUT, poll_frequency=0.1)
+        self.wait = WebDriverWait(driver, TIMEOUT, poll_frequency=poll)
         driver.get(url)
         self.wait.until(lambda d: self.state()["idle"])
 
@@ -213,12 +216,14 @@ class ExplorerPage:
 
     def settled(self, output, seconds=1.0) -> dict:
         """The page's state after looking at it for ``seconds`` more, every look required to
-        show ``output`` still: the check (not a wait) that nothing arrives once the update is
-        complete, such as a second figure."""
+        show ``output`` still -- the same text and figures in the one widget output: the check
+        (not a wait) that nothing arrives once the update is complete, such as a second
+        figure.  The kernel may turn busy meanwhile (widget messages); the output may not
+        change."""
         end = time.monotonic() + seconds
         while True:
             state = self.state()
-            now = self.shown(state)
+            now = state["outputs"][0] if len(state["outputs"]) == 1 else state["outputs"]
             assert now == output, f"the output changed after it was complete: {now} != {output}"
             if time.monotonic() > end:
                 return state

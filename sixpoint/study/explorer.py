@@ -1,34 +1,79 @@
-"""The function behind the interactive explorer notebook (ipywidgets call it; tests too)."""
+"""The function behind the interactive explorer notebook (ipywidgets call it; tests too).
+
+:func:`explore` solves one configuration of the nine-view study under a noise protocol (a
+reading of :mod:`sixpoint.study.protocol_search`, given by its factors, or the one-draw
+protocol) and reports the solutions of one noisy draw, the first-order sd, a Monte Carlo of
+the closest solution and, where Tables III-V print an entry for the triplet and level, the
+printed value beside the Monte Carlo's 95 % band.  :class:`ExplorerFigure` draws it: built
+once with a fixed layout and updated in place, and encoded as PNG without a tight bounding
+box, so that a slider's update costs one draw of a light figure.
+"""
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
-from ..error_model import first_order_sd
-from .experiments import closest_in_batch, ground_truth, paper_noise, paper_points
 from ..batch import solve_three_views_batch
+from ..error_model import first_order_sd
 from ..solve import solve_three_views
+from .experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
 
-__all__ = ["Exploration", "explore", "widget"]
+__all__ = ["Exploration", "explore", "printed_entry", "ExplorerFigure", "summary", "widget",
+           "OFFSET_MAGNIFICATION"]
+
+#: The image panels draw each point's offset (noisy - exact) magnified by this factor.
+OFFSET_MAGNIFICATION = 20.0
+_NAMES = ("alpha", "beta", "gamma")
 
 
 @dataclass(frozen=True)
 class Exploration:
     """What :func:`explore` shows: ``solutions`` (DataFrame of the real solutions of one noisy
     draw), ``first_order_sd`` (3,) at the exact views, ``monte_carlo`` (DataFrame of the closest
-    solution per draw, or None) and ``figure`` (or None)."""
+    solution per draw, or None), ``exact`` and ``noisy`` views (3, 6, 2), ``centres`` (9, 3) of
+    the rig with ``triplet``, ``printed`` (the printed table entry, see :func:`printed_entry`,
+    or None) and ``figure`` (or None)."""
 
     solutions: pd.DataFrame
     first_order_sd: np.ndarray
     monte_carlo: pd.DataFrame | None
     figure: object | None
+    exact: np.ndarray | None = None
+    noisy: np.ndarray | None = None
+    centres: np.ndarray | None = None
+    triplet: tuple = (1, 2, 3)
+    printed: dict | None = None
+
+
+def printed_entry(triplet, noise):
+    """The entry Tables III-V print for ``triplet`` at ``noise`` (None where they print none):
+    ``{"table": "III", "value": (alpha, beta, gamma), "unique": bool}``.
+
+    Examples
+    --------
+    >>> printed_entry((4, 5, 6), 1.5)["value"]
+    (0.516476, 1.899056, 0.747555)
+    >>> printed_entry((1, 5, 9), 1.5) is None
+    True
+    """
+    from .noise_readings import TABLE_NOISE_TRIPLETS
+    from .paper_tables import load_paper_table
+
+    triplet = tuple(triplet)
+    if triplet not in TABLE_NOISE_TRIPLETS or float(noise) not in NOISE_LEVELS:
+        return None
+    number = TABLE_NOISE_TRIPLETS.index(triplet)
+    row = load_paper_table(3 + number).set_index("noise").loc[float(noise)]
+    return {"table": ("III", "IV", "V")[number],
+            "value": tuple(float(row[n]) for n in _NAMES), "unique": bool(row["unique"])}
 
 
 def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, focal_px=None,
-            draws=300, rng=0, plot=True, rig="guess_60cm"):
+            draws=300, rng=0, plot=True, rig="guess_60cm", reading=None):
     """Solve one configuration of the nine-view study and report it.
 
     Parameters
@@ -38,36 +83,41 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     triplet : tuple of 3 ints
         Views 1-9.
     protocol : str
-        ``"one_draw"`` (one uniform draw scaled by k, seed 1995, the stand-in for the paper's
-        unknown draw), ``"monte-carlo"`` (``draws``
-        independent uniform draws), or a noise reading of notebook 08 (a key of
-        :data:`sixpoint.study.noise_readings.READINGS`: one realisation shown, ``draws`` in the
-        Monte Carlo).
+        Used when ``reading`` is None: ``"one_draw"`` (one uniform draw scaled by k, seed 1995,
+        the stand-in for the paper's unknown draw), ``"monte-carlo"`` (``draws`` independent
+        uniform draws), or a named reading of :data:`sixpoint.study.noise_readings.READINGS`.
+    reading : sixpoint.study.protocol_search.Reading, optional
+        A reading given by its factors, at its image scale (``fill``) on the rig: one
+        realisation shown, ``draws`` in the Monte Carlo.
     radius_cm, focal_px : float, optional
         Override the rig's distance and focal length.
     rig : str
         A labelled rig of ``data/rig/`` (:func:`sixpoint.study.rig_fit.load_rigs`).
     plot : bool
-        Also return a figure: the rig in 3-D with the triplet highlighted, the three images with
-        the six points and their noisy positions, and the solutions beside the truth with the
-        first-order +-sd.
+        Also return a figure (:class:`ExplorerFigure`'s matplotlib figure).
 
     Returns
     -------
     Exploration
 
+    Raises
+    ------
+    ValueError
+        An unknown ``protocol``.
+
     Examples
     --------
     >>> out = explore(noise=0.5, triplet=(4, 5, 6), plot=False)
-    >>> out.first_order_sd.shape, out.figure is None
-    ((3,), True)
+    >>> out.first_order_sd.shape, out.figure is None, out.printed["table"]
+    ((3,), True, 'IV')
     >>> explore(noise=1.5, protocol="shared_scaled", draws=20, plot=False).monte_carlo.shape
     (20, 4)
     """
     from .noise_readings import READINGS
+    from .rig import load_rig_parameters, rig_centres
     from .rig_fit import rig_views, variant_overrides
 
-    if protocol not in ("one_draw", "monte-carlo", *READINGS):
+    if reading is None and protocol not in ("one_draw", "monte-carlo", *READINGS):
         raise ValueError(f"`protocol` must be 'one_draw', 'monte-carlo' or a noise reading "
                          f"{sorted(READINGS)}, got {protocol!r}")
     overrides = variant_overrides(rig)
@@ -76,28 +126,40 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     if focal_px is not None:
         overrides["focal_px"] = float(focal_px)
     views = rig_views(**overrides)
+    if reading is not None:
+        from .protocol_search import scaled_views
+        parameters = {**load_rig_parameters(), **overrides}
+        views = scaled_views(views, reading.fill, parameters["radius_cm"],
+                             parameters["focal_px"])
     index = [v - 1 for v in triplet]
     truth = ground_truth()
     exact = views[index]
-    if protocol in READINGS:
-        reading = READINGS[protocol]
-        unit = reading.unit(np.random.default_rng(rng), draws, len(views))[:, index]
-        noisy_draws = reading.perturb(exact, unit, noise)
+    noise_model = reading.noise() if reading is not None else READINGS.get(protocol)
+    if noise_model is not None:
+        unit = noise_model.unit(np.random.default_rng(rng), draws, len(views))[:, index]
+        noisy_draws = noise_model.perturb(exact, unit, noise)
         noisy = noisy_draws[0]
     else:
         noisy = exact + noise * paper_noise()[index]
         noisy_draws = exact + np.random.default_rng(rng).uniform(-noise, noise, (draws, 3, 6, 2))
-    solutions = pd.DataFrame([{"alpha": s.invariants[0], "beta": s.invariants[1],
-                               "gamma": s.invariants[2]} for s in solve_three_views(noisy)])
+    solutions = pd.DataFrame([dict(zip(_NAMES, s.invariants)) for s in solve_three_views(noisy)],
+                             columns=list(_NAMES))
     monte_carlo = None
-    if protocol != "one_draw":
+    if reading is not None or protocol != "one_draw":
         inv, counts = closest_in_batch(solve_three_views_batch(noisy_draws), truth)
-        monte_carlo = pd.DataFrame(inv, columns=["alpha", "beta", "gamma"]).assign(n_real=counts)
-    predicted = (_reading_sd(exact, truth, noise, protocol) if protocol in READINGS
+        monte_carlo = pd.DataFrame(inv, columns=list(_NAMES)).assign(n_real=counts)
+    predicted = (_reading_sd(exact, truth, noise, noise_model) if noise_model is not None
                  else first_order_sd(exact, truth, noise))
-    figure = _figure(overrides, index, exact, noisy, solutions, monte_carlo, predicted,
-                     truth) if plot else None
-    return Exploration(solutions, predicted, monte_carlo, figure)
+    parameters = {**load_rig_parameters(), **overrides}
+    parameters["azimuth_steps_deg"] = [parameters.pop("direction", 1) * step
+                                       for step in parameters["azimuth_steps_deg"]]
+    result = Exploration(solutions, predicted, monte_carlo, None, exact, noisy,
+                         rig_centres(parameters), tuple(triplet), printed_entry(triplet, noise))
+    if plot:
+        figure = ExplorerFigure()
+        figure.update(result)
+        result = Exploration(**{**result.__dict__, "figure": figure.figure})
+    return result
 
 
 def _reading_sd(views, truth, noise, reading):
@@ -107,60 +169,151 @@ def _reading_sd(views, truth, noise, reading):
     return np.sqrt(np.diag(J @ noise_covariance(reading) @ J.T)) * noise
 
 
-def _figure(overrides, index, exact, noisy, solutions, monte_carlo, predicted, truth):
-    import matplotlib.pyplot as plt
+class ExplorerFigure:
+    """The explorer's figure, built once with a fixed layout and updated in place: the rig seen
+    from above with the triplet, the three images with the exact points and each point's
+    offset magnified :data:`OFFSET_MAGNIFICATION` times, and the solutions (computed - truth)
+    beside the first-order +-sd, the Monte Carlo's 95 % band and the printed entry.
 
-    from .rig import load_rig_parameters, rig_centres
+    Examples
+    --------
+    >>> figure = ExplorerFigure()
+    >>> figure.update(explore(noise=1.5, triplet=(4, 5, 6), protocol="monte-carlo", draws=30,
+    ...                       plot=False))
+    >>> figure.png()[:4]
+    b'\\x89PNG'
+    """
 
-    parameters = {**load_rig_parameters(), **overrides}
-    parameters["azimuth_steps_deg"] = [parameters.pop("direction", 1) * step
-                                       for step in parameters["azimuth_steps_deg"]]
-    figure = plt.figure(figsize=(12, 3.4))
-    ax = figure.add_subplot(1, 5, 1, projection="3d")
-    centres, points = rig_centres(parameters), paper_points()
-    ax.scatter(*points.T, color="k", s=8)
-    chosen = np.isin(np.arange(9), index)
-    ax.scatter(*centres[~chosen].T, color="0.7", marker="^")
-    ax.scatter(*centres[chosen].T, color="tab:red", marker="^")
-    ax.set_title("rig (triplet in red)", fontsize=9)
-    ax.set_xticks([]), ax.set_yticks([]), ax.set_zticks([])
-    for k in range(3):
-        image = figure.add_subplot(1, 5, k + 2)
-        image.scatter(*exact[k].T, color="k", s=12, label="exact")
-        image.scatter(*noisy[k].T, color="tab:red", s=12, marker="x", label="noisy")
-        for p, (x, y) in enumerate(exact[k], start=1):
-            image.annotate(str(p), (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        image.set_title(f"view {index[k] + 1}", fontsize=9)
-        image.invert_yaxis()
-        image.set_aspect("equal", adjustable="datalim")
-        image.tick_params(labelsize=7)
-    image.legend(fontsize=7)
-    ax = figure.add_subplot(1, 5, 5)
-    names = ["alpha", "beta", "gamma"]
-    if monte_carlo is not None:
-        ax.boxplot([monte_carlo[n].dropna() - truth[k] for k, n in enumerate(names)],
-                   showfliers=False)
-    ax.errorbar(np.arange(1, 4), np.zeros(3), yerr=predicted, fmt="none", color="tab:red",
-                capsize=6, label="first-order +-sd")
-    if len(solutions):
-        ax.plot(np.arange(1, 4), solutions.to_numpy().T - truth[:, None], "o", color="0.6",
-                markersize=4)
-        best = np.argmin(np.linalg.norm(solutions.to_numpy() - truth, axis=1))
-        ax.plot(np.arange(1, 4), solutions.loc[best].to_numpy() - truth, "ko",
-                label="closest solution")
-    ax.set_xticks([1, 2, 3], names)
-    ax.set_ylabel("computed - truth", fontsize=8)
-    ax.legend(fontsize=7)
-    figure.tight_layout()
-    plt.close(figure)                 # shown once, by whoever displays it
-    return figure
+    def __init__(self):
+        from matplotlib.figure import Figure
+
+        self.figure = Figure(figsize=(11, 2.9), dpi=72)
+        self.figure.subplots_adjust(left=0.03, right=0.99, bottom=0.14, top=0.86, wspace=0.32)
+        axes = self.figure.subplots(1, 5)
+        self.rig, self.images, self.result = axes[0], axes[1:4], axes[4]
+        self.rig.set_title("rig from above (triplet in red)", fontsize=8)
+        self.all_centres, = self.rig.plot([], [], "^", color="0.7", markersize=5)
+        self.chosen, = self.rig.plot([], [], "^", color="tab:red", markersize=6)
+        self.rig.set_aspect("equal", adjustable="datalim")
+        self.exact_points, self.offsets = [], []
+        for image in self.images:
+            points, = image.plot([], [], "k.", markersize=5)
+            self.exact_points.append(points)
+            self.offsets.append(image.quiver(np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(6),
+                                             angles="xy", scale_units="xy", scale=1,
+                                             color="tab:red", width=0.012))
+            image.invert_yaxis()
+            image.set_aspect("equal", adjustable="box")
+        for ax in (self.rig, *self.images):     # pixel and cm ticks say nothing here, and
+            ax.set_xticks([])                   # their labels cost half of each redraw
+            ax.set_yticks([])
+        self.result.tick_params(labelsize=6)
+        self.result.set_xticks([1, 2, 3], list(_NAMES), fontsize=7)
+        self.result.axhline(0.0, color="0.8", lw=0.8)
+        self.sd = self.result.errorbar([1, 2, 3], [0, 0, 0], yerr=[0, 0, 0], fmt="none",
+                                       color="tab:red", capsize=5, label="first-order +-sd")
+        self.band = self.result.errorbar([1.2, 2.2, 3.2], [0, 0, 0], yerr=[0, 0, 0], fmt="none",
+                                         color="tab:blue", capsize=3, label="Monte Carlo 95 %")
+        self.all_solutions, = self.result.plot([], [], "o", color="0.6", markersize=3)
+        self.closest, = self.result.plot([], [], "ko", markersize=4, label="closest solution")
+        self.printed, = self.result.plot([], [], "*", color="tab:orange", markersize=9,
+                                         label="printed")
+        self.result.legend(fontsize=5, loc="upper left")
+        self.result.set_title("computed - truth", fontsize=8)
+
+    @staticmethod
+    def _set_errorbar(container, x, centre, low, high):
+        _, caps, (bars,) = container
+        segments = [[(xi, lo), (xi, hi)] for xi, lo, hi in zip(x, low, high)]
+        bars.set_segments(segments)
+        for cap, ys in zip(caps, (low, high)):
+            cap.set_data(x, ys)
+
+    def update(self, result: Exploration) -> None:
+        """Show ``result`` (:func:`explore`)."""
+        truth = ground_truth()
+        index = [v - 1 for v in result.triplet]
+        centres = result.centres
+        self.all_centres.set_data(centres[:, 0], centres[:, 1])
+        self.chosen.set_data(centres[index, 0], centres[index, 1])
+        self.rig.relim()
+        self.rig.autoscale_view()
+        for k, image in enumerate(self.images):
+            exact, noisy = result.exact[k], result.noisy[k]
+            self.exact_points[k].set_data(exact[:, 0], exact[:, 1])
+            self.offsets[k].set_offsets(exact)
+            self.offsets[k].set_UVC(*(OFFSET_MAGNIFICATION * (noisy - exact)).T)
+            span = np.ptp(exact, axis=0).max()
+            centre = exact.mean(axis=0)
+            image.set_xlim(centre[0] - 0.75 * span, centre[0] + 0.75 * span)
+            image.set_ylim(centre[1] + 0.75 * span, centre[1] - 0.75 * span)
+            image.set_title(f"view {index[k] + 1} (offsets x{OFFSET_MAGNIFICATION:g})", fontsize=8)
+        sd = np.asarray(result.first_order_sd)
+        self._set_errorbar(self.sd, [1, 2, 3], [0, 0, 0], -sd, sd)
+        values = [[], [], []]
+        if result.monte_carlo is not None:
+            sample = result.monte_carlo[list(_NAMES)].to_numpy() - truth
+            low, high = np.nanpercentile(sample, [2.5, 97.5], axis=0)
+            values = [low, high]
+            self._set_errorbar(self.band, [1.2, 2.2, 3.2], [0, 0, 0], low, high)
+        else:
+            self._set_errorbar(self.band, [1.2, 2.2, 3.2], [0, 0, 0], [0, 0, 0], [0, 0, 0])
+        found = result.solutions.to_numpy() - truth
+        self.all_solutions.set_data(np.tile([1, 2, 3], len(found)), found.ravel())
+        if len(found):
+            best = found[np.argmin(np.linalg.norm(found, axis=1))]
+            self.closest.set_data([1, 2, 3], best)
+        else:
+            best = np.zeros(3)
+            self.closest.set_data([], [])
+        if result.printed is not None:
+            printed = np.array(result.printed["value"]) - truth
+            self.printed.set_data([0.8, 1.8, 2.8], printed)
+        else:
+            printed = np.zeros(3)
+            self.printed.set_data([], [])
+        spread = np.concatenate([np.ravel(v) for v in values] + [sd, -sd, best, printed])
+        spread = spread[np.isfinite(spread)]
+        limit = 1.15 * max(np.abs(spread).max() if len(spread) else 1e-3, 1e-6)
+        self.result.set_ylim(-limit, limit)
+        self.result.set_xlim(0.5, 3.5)
+
+    def png(self) -> bytes:
+        """The figure as PNG (no tight bounding box: the layout is fixed)."""
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png")
+        return buffer.getvalue()
+
+
+def summary(result: Exploration) -> str:
+    """What the widget prints for ``result``: the solutions, the first-order sd and, where
+    Tables III-V print the entry and a Monte Carlo ran, the printed value beside its band.
+
+    Examples
+    --------
+    >>> print(summary(explore(noise=0.5, triplet=(1, 5, 9), plot=False)).splitlines()[-1][:15])
+    first-order sd:
+    """
+    lines = [result.solutions.round(6).to_string(),
+             f"first-order sd: {np.round(result.first_order_sd, 4)}"]
+    if result.printed is not None and result.monte_carlo is not None:
+        sample = result.monte_carlo[list(_NAMES)].to_numpy()
+        low, high = np.nanpercentile(sample, [2.5, 97.5], axis=0)
+        inside = [bool(lo <= v <= hi) for v, lo, hi in zip(result.printed["value"], low, high)]
+        lines.append(f"Table {result.printed['table']} prints {result.printed['value']}; the "
+                     f"Monte Carlo's 95 % band: {np.round(low, 4).tolist()} to "
+                     f"{np.round(high, 4).tolist()}; inside: {inside}")
+    return "\n".join(lines)
 
 
 def widget():
     """The explorer's controls (ipywidgets) around :func:`explore`: the noise level on the paper's
-    levels, the triplet, every protocol and noise reading, the labelled rig, and its distance and
-    focal length (0: the rig's own).  Each update prints the solutions and the first-order sd and
-    shows the figure once.
+    levels, the triplet, the labelled rig, and each factor of the noise protocol
+    (:data:`sixpoint.study.protocol_search.FACTORS`: distribution, +-k as half-width or width,
+    coupling across the nine views, rounding, points perturbed, image scale; the coupling
+    across levels does not show at one level).  Each update prints the solutions, the
+    first-order sd and, where Tables III-V print the entry, the printed value beside the Monte
+    Carlo's band, and shows the figure once, redrawn in place.
 
     Examples
     --------
@@ -168,26 +321,28 @@ def widget():
     >>> with contextlib.redirect_stdout(io.StringIO()):      # it runs one update at once
     ...     controls = widget()
     >>> [c.description for c in controls.children[:4]]
-    ['noise', 'triplet', 'protocol', 'rig']
+    ['noise', 'triplet', 'rig', 'distribution']
     >>> controls.children[0].min, controls.children[0].max, controls.children[0].step
     (0.5, 5.5, 1.0)
     """
     import ipywidgets as widgets
-    from IPython.display import display
+    from IPython.display import Image, display
 
-    from .noise_readings import READINGS
+    from .protocol_search import FACTORS, Reading
     from .rig_fit import load_rigs
 
-    def show(noise, triplet, protocol, rig, radius_cm, focal_px):
-        result = explore(noise, tuple(int(v) for v in triplet.split(",")), protocol,
-                         radius_cm or None, focal_px or None, rig=rig)
-        print(result.solutions.round(6).to_string())
-        print("first-order sd:", result.first_order_sd.round(4))
-        display(result.figure)
+    figure = ExplorerFigure()
+
+    def show(noise, triplet, rig, distribution, width, views, rounding, points, fill):
+        reading = Reading(distribution, width, views, "scaled", rounding, points, fill)
+        result = explore(noise, tuple(int(v) for v in triplet.split(",")), rig=rig,
+                         reading=reading, plot=False)
+        print(summary(result))
+        figure.update(result)
+        display(Image(figure.png()))
 
     return widgets.interactive(
         show, noise=widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0),
-        triplet=["1,2,3", "4,5,6", "7,8,9", "1,5,9"],
-        protocol=["one_draw", "monte-carlo", *READINGS], rig=list(load_rigs()),
-        radius_cm=widgets.FloatSlider(value=0, min=0, max=500, step=10),
-        focal_px=widgets.FloatSlider(value=0, min=0, max=3500, step=100))
+        triplet=["1,2,3", "4,5,6", "7,8,9", "1,5,9"], rig=list(load_rigs()),
+        **{factor: list(FACTORS[factor]) for factor in
+           ("distribution", "width", "views", "rounding", "points", "fill")})
