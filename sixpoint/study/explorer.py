@@ -114,8 +114,8 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     (20, 4)
     """
     from .noise_readings import READINGS
-    from .rig import load_rig_parameters, rig_centres
-    from .rig_fit import rig_views, variant_overrides
+    from .rig import rig_centres
+    from .rig_fit import rig_parameters, rig_views, variant_overrides
 
     if reading is None and protocol not in ("one_draw", "monte-carlo", *READINGS):
         raise ValueError(f"`protocol` must be 'one_draw', 'monte-carlo' or a noise reading "
@@ -125,10 +125,10 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
         overrides["radius_cm"] = float(radius_cm)
     if focal_px is not None:
         overrides["focal_px"] = float(focal_px)
+    parameters = rig_parameters(**overrides)
     views = rig_views(**overrides)
     if reading is not None:
         from .protocol_search import scaled_views
-        parameters = {**load_rig_parameters(), **overrides}
         views = scaled_views(views, reading.fill, parameters["radius_cm"],
                              parameters["focal_px"])
     index = [v - 1 for v in triplet]
@@ -150,9 +150,6 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
         monte_carlo = pd.DataFrame(inv, columns=list(_NAMES)).assign(n_real=counts)
     predicted = (_reading_sd(exact, truth, noise, noise_model) if noise_model is not None
                  else first_order_sd(exact, truth, noise))
-    parameters = {**load_rig_parameters(), **overrides}
-    parameters["azimuth_steps_deg"] = [parameters.pop("direction", 1) * step
-                                       for step in parameters["azimuth_steps_deg"]]
     result = Exploration(solutions, predicted, monte_carlo, None, exact, noisy,
                          rig_centres(parameters), tuple(triplet), printed_entry(triplet, noise))
     if plot:

@@ -411,9 +411,8 @@ def views_at(rig_views_, rig_label, fill) -> np.ndarray:
 
 @functools.cache
 def _rig_scale(label):
-    from .rig_fit import variant_overrides
-    from .rig import load_rig_parameters
-    parameters = {**load_rig_parameters(), **variant_overrides(label)}
+    from .rig_fit import rig_parameters, variant_overrides
+    parameters = rig_parameters(**variant_overrides(label))
     return parameters["radius_cm"], parameters["focal_px"]
 
 

@@ -26,7 +26,8 @@ from .paper_tables import load_paper_table
 from .rig import DATA_DIR, load_rig_parameters, nine_view_rig
 from ..simulation import project
 
-__all__ = ["UNIQUE", "SPURIOUS_TRIPLETS", "VARIANTS_FILE", "object_in_view_radius", "rig_views",
+__all__ = ["UNIQUE", "SPURIOUS_TRIPLETS", "VARIANTS_FILE", "object_in_view_radius",
+           "rig_parameters", "rig_views",
            "fingerprints", "scan", "sensitivity", "variant_parameters", "write_variants",
            "load_rigs", "variant_overrides"]
 
@@ -56,20 +57,34 @@ def object_in_view_radius(focal_px: float, image_px: int = 512) -> float:
     return _OBJECT_CM / 2 * focal_px / (image_px / 2)
 
 
+def rig_parameters(**overrides) -> dict:
+    """The committed rig's parameters with ``overrides`` (any key of
+    ``data/rig/parameters.json``, and ``direction`` -1 to run the arc backwards), the direction
+    folded into the azimuth steps: what :func:`sixpoint.study.rig.nine_view_rig` and
+    :func:`sixpoint.study.rig.rig_centres` take.
+
+    Examples
+    --------
+    >>> rig_parameters(direction=-1)["azimuth_steps_deg"][:2]
+    [-11.0, -11.0]
+    """
+    parameters = {**load_rig_parameters(), **overrides}
+    parameters.pop("label", None), parameters.pop("description", None)
+    direction = parameters.pop("direction", 1)
+    parameters["azimuth_steps_deg"] = [direction * s for s in parameters["azimuth_steps_deg"]]
+    return parameters
+
+
 def rig_views(**overrides) -> np.ndarray:
     """Exact views (9, 6, 2) of the six points through the committed rig with ``overrides``
-    (any key of ``data/rig/parameters.json``, and ``direction`` -1 to run the arc backwards).
+    (:func:`rig_parameters`).
 
     Examples
     --------
     >>> rig_views().shape
     (9, 6, 2)
     """
-    parameters = {**load_rig_parameters(), **overrides}
-    parameters.pop("label", None), parameters.pop("description", None)
-    direction = parameters.pop("direction", 1)
-    parameters["azimuth_steps_deg"] = [direction * s for s in parameters["azimuth_steps_deg"]]
-    return project(nine_view_rig(parameters), paper_points())
+    return project(nine_view_rig(rig_parameters(**overrides)), paper_points())
 
 
 def _printed_spurious():
