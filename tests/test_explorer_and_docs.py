@@ -1,3 +1,4 @@
+import io
 import inspect
 
 import numpy as np
@@ -90,3 +91,44 @@ class TestExplorerFigure:
         assert out.printed["table"] == "V" and len(out.printed["value"]) == 3
         assert "Table V prints" in summary(out) and "inside:" in summary(out)
         assert explore(noise=2.5, triplet=(1, 5, 9), plot=False).printed is None
+
+    def test_blitted_png_is_a_fresh_figures(self):
+        """The widget's PNG after a sequence of updates (new titles, the same titles, a new
+        rig) is byte for byte that of a fresh figure showing the last one: the cached
+        background follows the titles and the axes' boxes, and every moving artist is
+        redrawn."""
+        from sixpoint.study.explorer import ExplorerFigure
+        from sixpoint.study.protocol_search import Reading
+        sequence = [explore(noise=0.5, triplet=(1, 2, 3), reading=Reading(), draws=20,
+                            plot=False),
+                    explore(noise=4.5, triplet=(7, 8, 9), reading=Reading(views="shared"),
+                            draws=20, plot=False),
+                    explore(noise=2.5, triplet=(7, 8, 9), reading=Reading(views="shared"),
+                            draws=20, plot=False),
+                    explore(noise=2.5, triplet=(7, 8, 9), rig="centres_fit",
+                            reading=Reading(views="shared"), draws=20, plot=False)]
+        figure = ExplorerFigure()
+        for result in sequence:
+            figure.update(result)
+            shown = figure.png()
+            fresh = ExplorerFigure()
+            fresh.update(result)
+            assert shown == fresh.png()
+
+    def test_blitted_png_draws_what_savefig_draws(self):
+        """Blitting draws the moving artists over the rest; up to the order of overlapping
+        lines and frames its pixels are those of savefig (under 0.5 % of them differ)."""
+        from PIL import Image
+
+        from sixpoint.study.explorer import ExplorerFigure
+        from sixpoint.study.protocol_search import Reading
+        figure = ExplorerFigure()
+        for noise, triplet in ((0.5, (1, 2, 3)), (4.5, (4, 5, 6))):
+            figure.update(explore(noise=noise, triplet=triplet, reading=Reading(views="shared"),
+                                  draws=50, plot=False))
+            blitted = np.asarray(Image.open(io.BytesIO(figure.png())).convert("RGBA"), int)
+            buffer = io.BytesIO()
+            figure.figure.savefig(buffer, format="png")
+            saved = np.asarray(Image.open(buffer).convert("RGBA"), int)
+            assert blitted.shape == saved.shape
+            assert (np.abs(blitted - saved).max(axis=2) > 0).mean() < 0.005

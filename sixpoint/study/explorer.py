@@ -5,8 +5,9 @@ reading of :mod:`sixpoint.study.protocol_search`, given by its factors, or the o
 protocol) and reports the solutions of one noisy draw, the first-order sd, a Monte Carlo of
 the closest solution and, where Tables III-V print an entry for the triplet and level, the
 printed value beside the Monte Carlo's 95 % band.  :class:`ExplorerFigure` draws it: built
-once with a fixed layout and updated in place, and encoded as PNG without a tight bounding
-box, so that a slider's update costs one draw of a light figure.
+once with a fixed layout and updated in place, its PNG blitted (what an update does not change
+drawn once and cached, what it changes drawn over it), so that a slider's update costs a
+fraction of a full draw.
 """
 
 from __future__ import annotations
@@ -182,9 +183,11 @@ class ExplorerFigure:
     """
 
     def __init__(self):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
         self.figure = Figure(figsize=(11, 2.9), dpi=72)
+        self.canvas = FigureCanvasAgg(self.figure)
         self.figure.subplots_adjust(left=0.03, right=0.99, bottom=0.14, top=0.86, wspace=0.32)
         axes = self.figure.subplots(1, 5)
         self.rig, self.images, self.result = axes[0], axes[1:4], axes[4]
@@ -217,6 +220,20 @@ class ExplorerFigure:
                                          label="printed")
         self.result.legend(fontsize=5, loc="upper left")
         self.result.set_title("computed - truth", fontsize=8)
+        # What an update changes is drawn over a cached background of the rest (frames,
+        # titles, legend, the x ticks): the data and the result's y axis, whose ticks follow
+        # its limits.  Saving the figure (savefig) draws everything as usual.
+        self._moving = [self.all_centres, self.chosen, *self.exact_points, *self.offsets,
+                        *self._errorbar_artists(self.sd), *self._errorbar_artists(self.band),
+                        self.all_solutions, self.closest, self.printed, self.result.yaxis]
+        for artist in self._moving:
+            artist.set_animated(True)
+        self._background, self._background_key = None, None
+
+    @staticmethod
+    def _errorbar_artists(container):
+        _, caps, bars = container
+        return [*caps, *bars]
 
     @staticmethod
     def _set_errorbar(container, x, centre, low, high):
@@ -276,9 +293,29 @@ class ExplorerFigure:
         self.result.set_xlim(0.5, 3.5)
 
     def png(self) -> bytes:
-        """The figure as PNG (no tight bounding box: the layout is fixed)."""
+        """The figure as PNG, as the widget shows it: the background (everything an update
+        does not change) drawn once per set of titles and axes' boxes and cached, what an update changes
+        drawn over it (blitting), no tight bounding box (the layout is fixed), fast
+        compression.  Up to the order in which overlapping lines and frames are drawn, the
+        pixels are those of ``figure.savefig``.
+        """
+        from PIL import Image
+
+        for ax in self.figure.axes:               # as Axes.draw does: limits (rig) or box
+            ax.apply_aspect()                       # (images) to the equal aspect
+        key = tuple((ax.get_title(), tuple(ax.get_position().bounds)) for ax in self.figure.axes)
+        if key != self._background_key:
+            self.canvas.draw()                  # every artist but the moving ones
+            self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+            self._background_key = key
+        else:
+            self.canvas.restore_region(self._background)
+        renderer = self.canvas.get_renderer()
+        for artist in self._moving:
+            artist.draw(renderer)
         buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png")
+        Image.fromarray(np.asarray(self.canvas.buffer_rgba())).save(
+            buffer, format="png", compress_level=1)
         return buffer.getvalue()
 
 
