@@ -1,6 +1,7 @@
 """The explorer notebook in a real browser (:mod:`sixpoint.study.browser`): JupyterLab on a free
-local port, the notebook opened in headless Chromium, run all, the noise slider moved one step,
-and the widget's output checked for exactly one figure, the new solutions and no error.
+local port, the notebook opened in headless Chromium, run all, the noise slider moved one step
+(timed as the latency benchmark times it), and the explorer checked for exactly one figure, the
+new solutions and no error.
 
 Each step waits for the state it then asserts (the server answering, the kernel idle with every
 cell executed, the new readout, the new text with one decoded figure of real size), and checks
@@ -40,12 +41,12 @@ def test_explorer_runs_in_jupyterlab(page, tmp_path):
     first = page.run_all()
     assert page.state()["readouts"][0] == "1.50"
     page.settled(first)
-    page.press(Keys.ARROW_RIGHT)                       # one step: 1.5 -> 2.5 px
-    moved = page.wait_for_update(first, readout="2.50")
-    state = page.settled(moved)
+    moved, seconds, round_trip = page.timed_move(Keys.ARROW_RIGHT, first, readout="2.50")
+    state = page.settled(moved)                        # one step: 1.5 -> 2.5 px
     page.driver.save_screenshot(str(tmp_path / "explorer.png"))
     assert len(moved["figures"]) == 1 and moved["figures"][0]["width"] > 500
     assert "alpha" in moved["text"] and "first-order sd" in moved["text"]
+    assert seconds > 0 and round_trip > 0              # the page's clock saw key, figure, text
     assert not state["errors"], state["errors"]
     assert state["images"] == 1, f"{state['images']} figures in the widget's cell"
 
@@ -68,3 +69,66 @@ def test_shown_requires_one_decoded_figure_and_a_change():
     assert ExplorerPage.shown({**state, "outputs": [changed]}, previous=output) == changed
     assert ExplorerPage.shown({**state, "outputs": [{**changed, "figures": [figure]}]},
                               previous=output) is None
+
+
+def test_painted_counts_from_the_key_to_the_frame_with_both():
+    """The latency the benchmark reports: from the key down to the first frame painted with the
+    output's figure and its text, whichever came later; figures or texts of other outputs, and
+    frames painted before the key, are not counted."""
+    output = {"text": "new first-order sd", "figures": [{"src": "9:new"}]}
+    events = [{"kind": "figure", "t": 5.0, "value": "9:new"},        # before the key
+              {"kind": "key", "t": 10.0, "value": None},
+              {"kind": "text", "t": 40.0, "value": "old first-order sd"},
+              {"kind": "figure", "t": 60.0, "value": "9:old"},
+              {"kind": "figure", "t": 70.0, "value": "9:new"},
+              {"kind": "text", "t": 90.0, "value": "new first-order sd"},
+              {"kind": "figure", "t": 120.0, "value": "9:new"}]
+    assert ExplorerPage.painted(events, output) == pytest.approx(0.080)
+    assert ExplorerPage.painted(events[:5], output) is None             # no new text yet
+    assert ExplorerPage.painted(events[2:], output) is None             # no key
+    early_text = [events[1], {**events[5], "t": 20.0}, events[4]]
+    assert ExplorerPage.painted(early_text, output) == pytest.approx(0.060)
+
+
+def _until(page, condition):
+    """The page's first state that meets ``condition`` (waited for; the timeout bounds it)."""
+    return page.wait.until(lambda _: state if condition(state := page.state()) else None)
+
+
+@needs_browser
+def test_explorer_shows_an_error_and_clears_it(tmp_path):
+    """An update that raises shows its traceback inside the explorer, in the page, and the next
+    good update clears it (here ``explore`` is made to fail at 2.5 px)."""
+    pytest.importorskip("jupyterlab")
+    pytest.importorskip("selenium")
+    import nbformat
+    from selenium.webdriver.common.keys import Keys
+
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(
+        "import sixpoint.study.explorer as explorer\n"
+        "good = explorer.explore\n"
+        "def failing(noise, *args, **kwargs):\n"
+        "    if noise == 2.5:\n"
+        "        raise ZeroDivisionError('made to fail at 2.5 px')\n"
+        "    return good(noise, *args, **kwargs)\n"
+        "explorer.explore = failing\n"
+        "explorer.widget()")])
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    path = tmp_path / "failing_explorer.ipynb"
+    nbformat.write(notebook, path)
+    with jupyterlab(path, tmp_path / "lab") as url, chromium(tmp_path / "chromium") as driver:
+        page = ExplorerPage(driver, url)
+        first = page.run_all()
+        page.press(Keys.ARROW_RIGHT)
+        failed = _until(page, lambda s: s["errors"] and s["idle"] and s["readouts"][0] == "2.50")
+        assert "made to fail at 2.5 px" in "".join(failed["errors"])
+        assert driver.execute_script(                   # JupyterLab renders it as stderr
+            "return document.querySelectorAll(\".sixpoint-explorer [data-mime-type="
+            "'application/vnd.jupyter.stderr'], .sixpoint-explorer [data-mime-type="
+            "'application/vnd.jupyter.error']\").length") == 1
+        assert failed["outputs"] == [first]             # the last good update stays shown
+        page.press(Keys.ARROW_LEFT)
+        cleared = _until(page, lambda s: not s["errors"] and s["readouts"][0] == "1.50"
+                         and page.shown(s))
+        assert page.shown(cleared)["text"] == first["text"]

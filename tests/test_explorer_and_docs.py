@@ -132,3 +132,51 @@ class TestExplorerFigure:
             saved = np.asarray(Image.open(buffer).convert("RGBA"), int)
             assert blitted.shape == saved.shape
             assert (np.abs(blitted - saved).max(axis=2) > 0).mean() < 0.005
+
+
+class TestWidget:
+    def test_a_move_updates_figure_and_text_in_place(self):
+        from sixpoint.study.explorer import widget
+        box = widget()
+        controls, figure, text, errors = box.children
+        before = (bytes(figure.value), text.value)
+        controls.children[0].value = 3.5
+        assert bytes(figure.value) != before[0] and text.value != before[1]
+        assert "first-order sd" in text.value and errors.outputs == ()
+        assert "sixpoint-explorer" in box._dom_classes
+
+    def test_an_update_that_raises_is_not_swallowed(self, monkeypatch):
+        """Outside IPython the error propagates (in a kernel the Output widget shows its
+        traceback); after an error, a good update clears the error output."""
+        import sixpoint.study.explorer as explorer
+        box = explorer.widget()
+        controls, figure, text, errors = box.children
+        good = explorer.explore
+        monkeypatch.setattr(explorer, "explore", lambda *a, **k: 1 / 0)
+        with pytest.raises(ZeroDivisionError):
+            controls.children[0].value = 2.5
+        monkeypatch.setattr(explorer, "explore", good)
+        errors.append_stderr("the traceback of an earlier update\n")
+        controls.children[0].value = 4.5
+        assert errors.outputs == () and "first-order sd" in text.value
+
+
+@pytest.mark.parametrize("name", ["explorer: Image and HTML widgets, blitted figure",
+                                  "interactive, Output widget, blitted figure",
+                                  "interactive, Output widget, savefig (the explorer before)"])
+def test_benchmark_variants_build_an_explorer_the_harness_finds(name, capsys):
+    """Each notebook the browser benchmark times builds, in a kernel's namespace, a widget with
+    the classes the harness looks for and the noise slider first."""
+    import ipywidgets as widgets
+
+    from sixpoint.study.explorer_benchmark import VARIANTS
+    *body, last = VARIANTS[name].strip().splitlines()
+    namespace = {}
+    exec("\n".join(body), namespace)
+    box = eval(last, namespace)
+    assert "sixpoint-explorer" in box._dom_classes
+    summaries = [w for w in box.children if "sixpoint-summary" in w._dom_classes]
+    controls = box.children[0].children if hasattr(box.children[0], "children") else box.children
+    assert len(summaries) == 1 and isinstance(controls[0], widgets.FloatSlider)
+    controls[0].value = 2.5
+    assert "first-order sd" in capsys.readouterr().out or "first-order sd" in summaries[0].value

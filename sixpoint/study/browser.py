@@ -127,36 +127,60 @@ def chromium(folder, width=1400, height=2000):
         driver.quit()
 
 
-# One look at the page, taken in one script so that its parts agree: the kernel's state, the
-# widget outputs' text, their figures (decoded or not), the readouts, the images anywhere in the
-# widget's cell (a figure shown twice would be one more) and the error outputs.
+# One look at the page, taken in one script so that its parts agree: the kernel's state, each
+# explorer's text and figures (decoded or not), the readouts, the images anywhere in the
+# explorer's cell (a figure shown twice would be one more) and the error outputs.
 _STATE = """
 const app = window.jupyterapp;
 const w = app && app.shell.currentWidget;
 const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
-const outputs = Array.from(document.querySelectorAll('.jp-OutputArea-output .widget-output'));
+const explorers = Array.from(document.querySelectorAll('.jp-OutputArea-output .sixpoint-explorer'));
 const cells = w && w.content && w.content.widgets ? w.content.widgets : [];
 const code = cells.filter(c => c.model.type === 'code');
 return {
   idle: !!k && k.connectionStatus === 'connected' && k.status === 'idle',
   executed: code.length > 0 && code.every(c => c.model.executionCount !== null),
-  outputs: outputs.map(o => ({
-    text: o.innerText,
-    figures: Array.from(o.querySelectorAll('img')).map(i => ({
+  outputs: explorers.map(e => ({
+    text: Array.from(e.querySelectorAll('.sixpoint-summary')).map(t => t.innerText).join(''),
+    figures: Array.from(e.querySelectorAll('img')).map(i => ({
       decoded: i.complete && i.naturalWidth > 0, width: i.getBoundingClientRect().width,
       height: i.getBoundingClientRect().height, src: i.src.length + ':' + i.src.slice(-64)}))})),
   readouts: Array.from(document.querySelectorAll('.widget-readout')).map(r => r.innerText),
-  images: outputs.length === 1 && outputs[0].closest('.jp-Cell')
-    ? outputs[0].closest('.jp-Cell').querySelectorAll('.jp-OutputArea-output img').length : -1,
+  images: explorers.length === 1 && explorers[0].closest('.jp-Cell')
+    ? explorers[0].closest('.jp-Cell').querySelectorAll('.jp-OutputArea-output img').length : -1,
   errors: Array.from(document.querySelectorAll(
     "[data-mime-type='application/vnd.jupyter.stderr'], " +
     "[data-mime-type='application/vnd.jupyter.error']")).map(e => e.innerText)};
 """
 
+# The page's own clock (performance.now(), ms), installed once and cleared at each call: when a
+# key went down, and the first frame painted after each figure of the explorer decoded ('load')
+# and after each change of its text, with the figure's source and the text then shown.  A
+# callback of requestAnimationFrame runs before the next paint; a timeout set in it runs after.
+_CLOCK = """
+if (!window.__sixpointClock) {
+  const clock = window.__sixpointClock = {events: []};
+  const explorer = document.querySelector('.jp-OutputArea-output .sixpoint-explorer');
+  const after_paint = (kind, read) => requestAnimationFrame(() => setTimeout(() =>
+    clock.events.push({kind: kind, t: performance.now(), value: read()}), 0));
+  document.addEventListener('keydown', () => clock.events.push(
+    {kind: 'key', t: performance.now(), value: null}), true);
+  explorer.addEventListener('load', e => {
+    const i = e.target;
+    if (i.tagName === 'IMG') after_paint('figure', () => i.src.length + ':' + i.src.slice(-64));
+  }, true);
+  const summary = () => Array.from(explorer.querySelectorAll('.sixpoint-summary'))
+    .map(t => t.innerText).join('');
+  new MutationObserver(() => after_paint('text', summary))
+    .observe(explorer, {subtree: true, childList: true, characterData: true});
+}
+window.__sixpointClock.events = [];
+"""
+
 
 class ExplorerPage:
     """The explorer notebook open in ``driver`` at ``url``: run it, move its noise slider, and
-    wait for the widget's output to show a given update in full (looking every ``poll``
+    wait for the explorer's output to show a given update in full (looking every ``poll``
     seconds)."""
 
     def __init__(self, driver, url, poll=0.1):
@@ -173,7 +197,7 @@ class ExplorerPage:
 
     @staticmethod
     def shown(state, previous=None):
-        """The widget's output in ``state`` if it shows one update in full: one widget output
+        """The explorer's output in ``state`` if it shows one update in full: one explorer
         with its printed solutions and exactly one decoded figure of real size, the kernel idle
         and every cell executed, and (given ``previous``, an earlier such output) both its text
         and its figure changed; otherwise None."""
@@ -204,6 +228,45 @@ class ExplorerPage:
         handle.click()
         handle.send_keys(key)
 
+    def timed_move(self, key, previous, readout=None, slider=0):
+        """Press ``key`` on slider number ``slider`` and wait for the next output after
+        ``previous`` (:meth:`wait_for_update`); returns ``(output, seconds, round_trip)``:
+        ``seconds`` on the page's clock from the key going down to the first frame painted
+        with both the output's figure decoded and its text shown, and ``round_trip`` on this
+        process's clock from sending the key to seeing the output in full (which adds
+        WebDriver's round trips, the polling and the kernel's turning idle)."""
+        from selenium.webdriver.common.by import By
+
+        handle = self.driver.find_elements(By.CSS_SELECTOR, ".noUi-handle")[slider]
+        handle.click()
+        self.driver.execute_script(_CLOCK)
+        start = time.perf_counter()
+        handle.send_keys(key)
+        output = self.wait_for_update(previous, readout=readout, slider=slider)
+        round_trip = time.perf_counter() - start
+
+        def painted(_):                         # a tuple: 0.0 s would read as not yet
+            seconds = self.painted(self.driver.execute_script(
+                "return window.__sixpointClock.events"), output)
+            return None if seconds is None else (seconds,)
+        return output, self.wait.until(painted)[0], round_trip
+
+    @staticmethod
+    def painted(events, output):
+        """Seconds from the first key down in ``events`` (the page's clock, ``_CLOCK``) to the
+        first frame painted with both ``output``'s figure and its text, or None while either
+        (or the key) is missing; a frame painted before the key is not counted."""
+        key = next((e["t"] for e in events if e["kind"] == "key"), None)
+        if key is None:
+            return None
+        first = [next((e["t"] for e in events if e["kind"] == kind and e["value"] == wanted
+                       and e["t"] >= key), None)
+                 for kind, wanted in (("figure", output["figures"][0]["src"]),
+                                      ("text", output["text"]))]
+        if None in first:
+            return None
+        return (max(first) - key) / 1000.0
+
     def wait_for_update(self, previous, readout=None, slider=0) -> dict:
         """The widget's next output after ``previous``, once shown in full (and, given
         ``readout``, with slider number ``slider`` reading it)."""
@@ -216,7 +279,7 @@ class ExplorerPage:
 
     def settled(self, output, seconds=1.0) -> dict:
         """The page's state after looking at it for ``seconds`` more, every look required to
-        show ``output`` still -- the same text and figures in the one widget output: the check
+        show ``output`` still -- the same text and figures in the one explorer: the check
         (not a wait) that nothing arrives once the update is complete, such as a second
         figure.  The kernel may turn busy meanwhile (widget messages); the output may not
         change."""

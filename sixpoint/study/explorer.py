@@ -345,38 +345,77 @@ def widget():
     levels, the triplet, the labelled rig, and each factor of the noise protocol
     (:data:`sixpoint.study.protocol_search.FACTORS`: distribution, +-k as half-width or width,
     coupling across the nine views, rounding, points perturbed, image scale; the coupling
-    across levels does not show at one level).  Each update prints the solutions, the
-    first-order sd and, where Tables III-V print the entry, the printed value beside the Monte
-    Carlo's band, and shows the figure once, redrawn in place.
+    across levels does not show at one level).  Each change of a control updates, in place,
+    the figure (an ``Image`` widget holding :meth:`ExplorerFigure.png`, sent as binary) and
+    the text beneath it (the solutions, the first-order sd and, where Tables III-V print the
+    entry, the printed value beside the Monte Carlo's band); an update that raises shows its
+    traceback beneath them, until the next update succeeds.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        The controls, the figure, the text and the error output (CSS class
+        ``sixpoint-explorer``; the figure ``sixpoint-figure``, the text ``sixpoint-summary``).
 
     Examples
     --------
-    >>> import contextlib, io
-    >>> with contextlib.redirect_stdout(io.StringIO()):      # it runs one update at once
-    ...     controls = widget()
+    >>> box = widget()                                 # it shows the first update at once
+    >>> controls, figure, text, errors = box.children
     >>> [c.description for c in controls.children[:4]]
     ['noise', 'triplet', 'rig', 'distribution']
-    >>> controls.children[0].min, controls.children[0].max, controls.children[0].step
-    (0.5, 5.5, 1.0)
+    >>> noise = controls.children[0]
+    >>> noise.min, noise.max, noise.step, bytes(figure.value[:4])
+    (0.5, 5.5, 1.0, b'\\x89PNG')
+    >>> noise.value = 2.5                              # a move updates the text in place
+    >>> "first-order sd" in text.value and errors.outputs == ()
+    True
     """
+    import html
+
     import ipywidgets as widgets
-    from IPython.display import Image, display
 
     from .protocol_search import FACTORS, Reading
     from .rig_fit import load_rigs
 
+    factors = ("distribution", "width", "views", "rounding", "points", "fill")
+    controls = [widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0, description="noise"),
+                widgets.Dropdown(options=["1,2,3", "4,5,6", "7,8,9", "1,5,9"],
+                                 description="triplet"),
+                widgets.Dropdown(options=list(load_rigs()), description="rig"),
+                *(widgets.Dropdown(options=list(FACTORS[f]), description=f) for f in factors)]
     figure = ExplorerFigure()
+    width, height = (figure.figure.get_size_inches() * figure.figure.dpi).round().astype(int)
+    image = widgets.Image(format="png", layout=widgets.Layout(width=f"{width}px",
+                                                              height=f"{height}px"))
+    text = widgets.HTML()
+    errors = widgets.Output()
+    image.add_class("sixpoint-figure")
+    text.add_class("sixpoint-summary")
 
-    def show(noise, triplet, rig, distribution, width, views, rounding, points, fill):
-        reading = Reading(distribution, width, views, "scaled", rounding, points, fill)
-        result = explore(noise, tuple(int(v) for v in triplet.split(",")), rig=rig,
-                         reading=reading, plot=False)
-        print(summary(result))
-        figure.update(result)
-        display(Image(figure.png()))
+    failed = []                                 # whether the error output shows a traceback
 
-    return widgets.interactive(
-        show, noise=widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0),
-        triplet=["1,2,3", "4,5,6", "7,8,9", "1,5,9"], rig=list(load_rigs()),
-        **{factor: list(FACTORS[factor]) for factor in
-           ("distribution", "width", "views", "rounding", "points", "fill")})
+    def update(_=None):
+        values = {c.description: c.value for c in controls}
+        try:
+            reading = Reading(*(values[f] for f in factors[:3]), "scaled",
+                              *(values[f] for f in factors[3:]))
+            result = explore(values["noise"], tuple(int(v) for v in values["triplet"].split(",")),
+                             rig=values["rig"], reading=reading, plot=False)
+            figure.update(result)
+            image.value = figure.png()
+            text.value = f"<pre>{html.escape(summary(result))}</pre>"
+        except Exception:
+            errors.outputs, failed[:] = (), [True]
+            with errors:                        # shows the traceback in the widget (IPython)
+                raise
+        else:
+            if failed:
+                errors.outputs, failed[:] = (), []
+
+    for control in controls:
+        control.observe(update, names="value")
+    update()
+    box = widgets.VBox([widgets.GridBox(controls, layout=widgets.Layout(
+        grid_template_columns="repeat(3, 330px)")), image, text, errors])
+    box.add_class("sixpoint-explorer")
+    return box
