@@ -2,6 +2,7 @@
 in environment.txt agree, and the Makefile refuses an older interpreter in one line."""
 
 import importlib.metadata
+import os
 import pathlib
 import re
 import shutil
@@ -38,6 +39,12 @@ def test_every_locked_package_installs_on_the_floor():
     assert not refused, refused
 
 
+def _outside_make():
+    """The environment without what a calling make passes down (``make stress`` runs ``make
+    test`` inside make, whose flags would turn on "Entering directory" lines)."""
+    return {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL")}
+
+
 @pytest.mark.skipif(shutil.which("make") is None, reason="needs make")
 @pytest.mark.parametrize("version", ["3.10.14", "3.11.4", "2.7.18"])
 def test_makefile_refuses_an_older_python(tmp_path, version):
@@ -45,8 +52,9 @@ def test_makefile_refuses_an_older_python(tmp_path, version):
     fake.write_text(f"#!/bin/sh\necho {version}\n")
     fake.chmod(0o755)
     venv = tmp_path / "venv"
-    run = subprocess.run(["make", "-s", "-C", str(ROOT), "setup", f"PYTHON={fake}",
-                          f"VENV={venv}"], capture_output=True, text=True)
+    run = subprocess.run(["make", "-s", "--no-print-directory", "-C", str(ROOT), "setup",
+                          f"PYTHON={fake}", f"VENV={venv}"], capture_output=True, text=True,
+                         env=_outside_make())
     assert run.returncode != 0
     assert run.stdout.startswith(f"sixpoint needs Python {floor()} or newer; {fake} is Python "
                                  f"{version} ")
@@ -61,8 +69,10 @@ def test_makefile_accepts_the_floor(tmp_path):
     fake.write_text(f"#!/bin/sh\necho {floor()}\n")
     fake.chmod(0o755)
     run = subprocess.run(["make", "-s", "-n", "-C", str(ROOT), "setup", f"PYTHON={fake}",
-                          f"VENV={tmp_path / 'venv'}"], capture_output=True, text=True)
+                          f"VENV={tmp_path / 'venv'}"], capture_output=True, text=True,
+                         env=_outside_make())
     assert run.returncode == 0
     real = subprocess.run(["make", "-s", "-C", str(ROOT), "setup", f"PYTHON={fake}",
-                           f"VENV={tmp_path / 'venv'}"], capture_output=True, text=True)
+                           f"VENV={tmp_path / 'venv'}"], capture_output=True, text=True,
+                          env=_outside_make())
     assert "needs Python" not in real.stdout
