@@ -60,8 +60,10 @@ class NoiseReading:
     points: tuple = (1, 2, 3, 4, 5, 6)
     rounding: str | None = None
 
-    def unit(self, rng, draws: int, views: int = 9) -> np.ndarray:
-        """Unit perturbations (draws, views, 6, 2), to be multiplied by the level k."""
+    def unit(self, rng, draws: int, views: int = 9, points: int = 6) -> np.ndarray:
+        """Unit perturbations (draws, views, points, 2), to be multiplied by the level k.  A
+        point beyond the six (the two-view route's seventh) is perturbed as the sixth is: it
+        is not a basis point either."""
         def sample(shape):
             if self.distribution == "uniform":
                 return rng.uniform(-1.0, 1.0, shape)
@@ -69,11 +71,13 @@ class NoiseReading:
                 return rng.normal(0.0, 1.0, shape)
             return rng.choice([-1.0, 1.0], shape)
 
-        independent = sample((draws, views, 6, 2))
-        pattern = sample((draws, 1, 6, 2))
+        independent = sample((draws, views, points, 2))
+        pattern = sample((draws, 1, points, 2))
         mixed = self.shared * pattern + (1 - self.shared) * independent
-        mask = np.zeros((1, 1, 6, 1))
+        mask = np.zeros((1, 1, points, 1))
         mask[:, :, [p - 1 for p in self.points]] = 1.0
+        if 6 in self.points:
+            mask[:, :, 6:] = 1.0
         return self.width * mixed * mask
 
     def perturb(self, exact: np.ndarray, unit: np.ndarray, level: float) -> np.ndarray:

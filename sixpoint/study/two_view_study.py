@@ -14,7 +14,8 @@ from ..two_view import invariants_from_fundamental, seven_point_fundamental
 from .experiments import closest_in_batch, ground_truth, paper_points, verdict
 from .rig import read_rig
 
-__all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison", "comparison_verdict"]
+__all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison", "two_view_comparison_under",
+           "comparison_verdict", "comparison_table"]
 
 #: The seventh point of the two-view route (cm), inside the six points' volume.
 EXTRA_POINT = np.array([5.0, 9.0, 5.0])
@@ -62,45 +63,100 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
     >>> float(table.loc[0, "three_views_median_rel_error"]) < 1e-9
     True
     """
-    truth = ground_truth()
     points7 = np.vstack([paper_points(), EXTRA_POINT])
     cameras = read_rig()[[v - 1 for v in triplet]]
     exact7 = project(cameras, points7)
     generator = np.random.default_rng(rng)
+    return pd.DataFrame.from_records([
+        _level_record(noise, exact7[None] + generator.uniform(-noise, noise,
+                                                              (draws,) + exact7.shape))
+        for noise in levels])
+
+
+def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5),
+                              draws=300, rng=0, seventh="as_sixth"):
+    """:func:`two_view_comparison` under a noise reading on a labelled rig: the seven points
+    projected by the rig ``rig_label`` (:func:`sixpoint.study.rig_fit.load_rigs`) at the
+    reading's image scale, and perturbed by ``reading``
+    (:class:`sixpoint.study.protocol_search.Reading`), one unit draw scaled by each level or a
+    fresh one per level as the reading says.  A reading does not say what happens to a
+    seventh point: ``seventh="as_sixth"`` perturbs it as the sixth point
+    (:meth:`~sixpoint.study.noise_readings.NoiseReading.unit`), ``"exact"`` leaves it exact.
+    Both routes see the same noise on the six points, whichever ``seventh``.
+
+    Raises
+    ------
+    ValueError
+        An unknown ``seventh``.
+
+    Examples
+    --------
+    >>> from sixpoint.study.protocol_search import Reading
+    >>> table = two_view_comparison_under("in_view", Reading(views="shared"), levels=(0.0,),
+    ...                                   draws=3)
+    >>> float(table.loc[0, "two_views_numpy_median_rel_error"]) < 1e-6
+    True
+    """
+    from .protocol_search import views_at
+    from .rig import nine_view_rig
+    from .rig_fit import rig_parameters, variant_overrides
+
+    points7 = np.vstack([paper_points(), EXTRA_POINT])
+    cameras = nine_view_rig(rig_parameters(**variant_overrides(rig_label)))
+    exact7 = views_at(project(cameras, points7), rig_label, reading.fill)[[v - 1 for v in triplet]]
+    if seventh not in ("as_sixth", "exact"):
+        raise ValueError(f"`seventh` must be 'as_sixth' or 'exact', got {seventh!r}")
+    noise_model = reading.noise()
+    generator = np.random.default_rng(rng)
+
+    def unit():
+        drawn = noise_model.unit(generator, draws, len(triplet), points=len(points7))
+        if seventh == "exact":
+            drawn[:, :, 6] = 0.0
+        return drawn
+
+    scaled = unit()
     records = []
     for noise in levels:
-        noisy = exact7[None] + generator.uniform(-noise, noise, (draws,) + exact7.shape)
-        three, _ = closest_in_batch(solve_three_views_batch(noisy[:, :, :6]), truth)
-        two_numpy, two_cv, differences = [], [], []
-        for d in range(draws):
-            x1, x2 = noisy[d, 0], noisy[d, 1]
-            ours, theirs = seven_point_fundamental(x1, x2), opencv_seven_point(x1, x2)
-            for Fs, out in ((ours, two_numpy), (theirs, two_cv)):
-                candidates = []
-                for F in Fs:
-                    try:
-                        candidates.append(invariants_from_fundamental(F, x1, x2))
-                    except DegenerateConfigurationError:
-                        pass
-                out.append(_closest(candidates, truth))
-            differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1]) / np.linalg.norm(truth))
-        record = {"noise": noise}
-        errors = {}
-        for name, values in (("three_views", three), ("two_views_numpy", np.array(two_numpy)),
-                             ("two_views_opencv", np.array(two_cv))):
-            relative = np.linalg.norm(values - truth, axis=1) / np.linalg.norm(truth)
-            errors[name] = relative = np.where(np.isnan(relative), np.inf, relative)
-            record[f"{name}_median_rel_error"] = float(np.median(relative))
-            record[f"{name}_within_10pct"] = float(np.mean(relative < 0.1))
-        # paired comparison on the same draws, with a two-sided sign test
-        wins = int(np.sum(errors["three_views"] < errors["two_views_numpy"]))
-        ties = int(np.sum(errors["three_views"] == errors["two_views_numpy"]))
-        record["three_views_win_share"] = wins / (draws - ties)
-        record["sign_test_p"] = float(binomtest(wins, draws - ties).pvalue)
-        record["numpy_opencv_median_difference"] = float(np.nanmedian(differences))
-        record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
-        records.append(record)
+        drawn = scaled if noise_model.scaled else unit()
+        records.append(_level_record(noise, noise_model.perturb(exact7, drawn, noise)))
     return pd.DataFrame.from_records(records)
+
+
+def _level_record(noise, noisy):
+    """One level's row of :func:`two_view_comparison` from ``noisy`` views (draws, 3, 7, 2)."""
+    truth = ground_truth()
+    draws = len(noisy)
+    three, _ = closest_in_batch(solve_three_views_batch(noisy[:, :, :6]), truth)
+    two_numpy, two_cv, differences = [], [], []
+    for d in range(draws):
+        x1, x2 = noisy[d, 0], noisy[d, 1]
+        ours, theirs = seven_point_fundamental(x1, x2), opencv_seven_point(x1, x2)
+        for Fs, out in ((ours, two_numpy), (theirs, two_cv)):
+            candidates = []
+            for F in Fs:
+                try:
+                    candidates.append(invariants_from_fundamental(F, x1, x2))
+                except DegenerateConfigurationError:
+                    pass
+            out.append(_closest(candidates, truth))
+        differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1]) / np.linalg.norm(truth))
+    record = {"noise": noise}
+    errors = {}
+    for name, values in (("three_views", three), ("two_views_numpy", np.array(two_numpy)),
+                         ("two_views_opencv", np.array(two_cv))):
+        relative = np.linalg.norm(values - truth, axis=1) / np.linalg.norm(truth)
+        errors[name] = relative = np.where(np.isnan(relative), np.inf, relative)
+        record[f"{name}_median_rel_error"] = float(np.median(relative))
+        record[f"{name}_within_10pct"] = float(np.mean(relative < 0.1))
+    # paired comparison on the same draws, with a two-sided sign test
+    wins = int(np.sum(errors["three_views"] < errors["two_views_numpy"]))
+    ties = int(np.sum(errors["three_views"] == errors["two_views_numpy"]))
+    record["three_views_win_share"] = wins / (draws - ties)
+    record["sign_test_p"] = float(binomtest(wins, draws - ties).pvalue)
+    record["numpy_opencv_median_difference"] = float(np.nanmedian(differences))
+    record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
+    return record
 
 
 def comparison_verdict(comparison) -> str:
@@ -117,14 +173,55 @@ def comparison_verdict(comparison) -> str:
     >>> comparison_verdict(c)[:77]
     "Three views are more accurate than Sturm's two views: holds only if the noise"
     """
+    holds, condition = _judgement(comparison)
+    levels = [(k, round(w, 3), float(f"{p:.1e}")) for k, w, p in
+              zip(comparison["noise"], comparison["three_views_win_share"],
+                  comparison["sign_test_p"])]
+    return verdict(holds, "Three views are more accurate than Sturm's two views",
+                   "paired share of draws won by three views (sign-test p) per noise level: "
+                   + str(levels), condition)
+
+
+def _judgement(comparison):
+    """(holds at every level, the condition "the noise is at least ..." or None)."""
     better = ((comparison["three_views_win_share"] > 0.5)
               & (comparison["sign_test_p"] < 0.01)).to_numpy()
     tail = better.any() and better[np.argmax(better):].all()
     condition = (f"the noise is at least +-{comparison['noise'][np.argmax(better)]} px"
                  if tail else None)
-    levels = [(k, round(w, 3), float(f"{p:.1e}")) for k, w, p in
-              zip(comparison["noise"], comparison["three_views_win_share"],
-                  comparison["sign_test_p"])]
-    return verdict(bool(better.all()), "Three views are more accurate than Sturm's two views",
-                   "paired share of draws won by three views (sign-test p) per noise level: "
-                   + str(levels), condition)
+    return bool(better.all()), condition
+
+
+def comparison_table(comparisons: dict) -> pd.DataFrame:
+    """Several comparisons (label or tuple of labels -> :func:`two_view_comparison` frame) in one
+    table, indexed by the labels and the noise level: the median relative errors of the three
+    routes, the share within 10 % of three and two views, the paired share won by three views,
+    its sign-test p (as text, two digits) and :func:`comparison_verdict`'s verdict per
+    comparison.
+
+    Examples
+    --------
+    >>> c = pd.DataFrame({"noise": [0.5], "three_views_median_rel_error": [0.01],
+    ...                   "two_views_numpy_median_rel_error": [0.02],
+    ...                   "two_views_opencv_median_rel_error": [0.02],
+    ...                   "three_views_within_10pct": [1.0], "two_views_numpy_within_10pct": [0.9],
+    ...                   "three_views_win_share": [0.8], "sign_test_p": [1.234e-20]})
+    >>> comparison_table({("shared", "exact"): c}).iloc[0][["sign-test p", "verdict"]].tolist()
+    ['1.2e-20', 'holds']
+    """
+    columns = {"three_views_median_rel_error": "three views: median rel. error",
+               "two_views_numpy_median_rel_error": "two views: median rel. error",
+               "two_views_opencv_median_rel_error": "two views (OpenCV): median rel. error",
+               "three_views_within_10pct": "three views: within 10 %",
+               "two_views_numpy_within_10pct": "two views: within 10 %",
+               "three_views_win_share": "share won by three views"}
+    frames = []
+    for label, comparison in comparisons.items():
+        frame = comparison.set_index("noise")[list(columns)].rename(columns=columns)
+        frame["sign-test p"] = [f"{p:.1e}" for p in comparison["sign_test_p"]]
+        holds, condition = _judgement(comparison)
+        frame["verdict"] = ("holds" if holds else f"holds only if {condition}" if condition
+                            else "does not hold")
+        frames.append(frame)
+    names = ["reading", "seventh"] if isinstance(next(iter(comparisons)), tuple) else ["label"]
+    return pd.concat(frames, keys=list(comparisons), names=names)
