@@ -334,9 +334,11 @@ def summary(result: Exploration) -> str:
         sample = result.monte_carlo[list(_NAMES)].to_numpy()
         low, high = np.nanpercentile(sample, [2.5, 97.5], axis=0)
         inside = [bool(lo <= v <= hi) for v, lo, hi in zip(result.printed["value"], low, high)]
-        lines.append(f"Table {result.printed['table']} prints {result.printed['value']}; the "
-                     f"Monte Carlo's 95 % band: {np.round(low, 4).tolist()} to "
-                     f"{np.round(high, 4).tolist()}; inside: {inside}")
+        lines += [f"{'Table ' + result.printed['table'] + ' prints:':<24} "
+                  f"{result.printed['value']}",
+                  f"Monte Carlo's 95 % band: {np.round(low, 4).tolist()} to "
+                  f"{np.round(high, 4).tolist()}",
+                  f"{'inside:':<24} {inside}"]
     return "\n".join(lines)
 
 
@@ -415,7 +417,9 @@ def widget():
     for control in controls:
         control.observe(update, names="value")
     update()
+    for control in controls:                    # three columns that share the cell's width
+        control.layout.width = "95%"
     box = widgets.VBox([widgets.GridBox(controls, layout=widgets.Layout(
-        grid_template_columns="repeat(3, 330px)")), image, text, errors])
+        grid_template_columns="repeat(3, minmax(0, 1fr))")), image, text, errors])
     box.add_class("sixpoint-explorer")
     return box
