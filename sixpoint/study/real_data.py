@@ -57,12 +57,18 @@ def conditioning(points3d, images) -> float:
     return float(min(values))
 
 
-def choose_reference_points(sequence, views, samples=4000, rng=0) -> np.ndarray:
+def choose_reference_points(sequence, views, samples=4000, rng=0, refine=False) -> np.ndarray:
     """Five reference points (indices into ``sequence.points``) seen in ``views``.
 
-    The rule: among ``samples`` seeded random 5-subsets of the points seen in all three views,
-    the one with the largest :func:`conditioning` -- the paper's remark that the choice of basis
-    matters, made explicit.  Near-coplanar or near-collinear bases blow up every invariant.
+    The rule: among ``samples`` seeded random ordered 5-subsets of the points seen in all three
+    views, the one with the largest :func:`conditioning` -- the paper's remark that the choice
+    of basis matters, made explicit.  Near-coplanar or near-collinear bases blow up every
+    invariant.  The order is part of the basis (the first four points are the image basis) and
+    of its conditioning, so the subset is returned in the order scored.  With ``refine``, the
+    best subset is then improved by moves: while replacing one of its points by another seen
+    point, or exchanging the fifth point with one of the first four, raises the conditioning,
+    the best such move is made (a local optimum of the conditioning, never below the sampled
+    one).
 
     Examples
     --------
@@ -70,16 +76,31 @@ def choose_reference_points(sequence, views, samples=4000, rng=0) -> np.ndarray:
     >>> reference = choose_reference_points(sequence, (0, 1, 2), samples=50)
     >>> len(set(reference.tolist()))
     5
+    >>> refined = choose_reference_points(sequence, (0, 1, 2), samples=50, refine=True)
+    >>> score = lambda r: conditioning(sequence.points[r], sequence.tracks((0, 1, 2), r))
+    >>> bool(score(refined) >= score(reference))
+    True
     """
     rng = np.random.default_rng(rng)
     seen = sequence.seen_in(views)
+
+    def score(subset):
+        return conditioning(sequence.points[subset], sequence.tracks(views, subset))
+
     best, best_score = None, -1.0
     for _ in range(samples):
         subset = rng.choice(seen, 5, replace=False)
-        score = conditioning(sequence.points[subset], sequence.tracks(views, subset))
-        if score > best_score:
-            best, best_score = subset, score
-    return np.sort(best)
+        value = score(subset)
+        if value > best_score:
+            best, best_score = subset, value
+    while refine:
+        moves = [np.r_[best[:i], p, best[i + 1:]] for i in range(5) for p in seen if p not in best]
+        moves += [best[np.r_[0:i, 4, i + 1:4, i]] for i in range(4)]
+        value, trial = max(((score(m), tuple(m)) for m in moves), key=lambda move: move[0])
+        if value <= best_score:
+            break
+        best, best_score = np.array(trial), value
+    return np.asarray(best)
 
 
 def hand_rule_reference(sequence, views) -> np.ndarray:
@@ -87,7 +108,8 @@ def hand_rule_reference(sequence, views) -> np.ndarray:
     hand to the given 3-D structure of the points seen in all of ``views``: the point farthest
     from their centroid; the point farthest from it; the point farthest from the line of the
     two; the point farthest from the plane of the three; and the fifth that keeps every four of
-    the five farthest from a common plane (the largest smallest normalised determinant).
+    the five farthest from a common plane (the largest smallest normalised determinant); in
+    that order, the first four being the image basis.
 
     Examples
     --------
@@ -113,7 +135,7 @@ def hand_rule_reference(sequence, views) -> np.ndarray:
             scores[k] = min(abs(np.linalg.det(space[list(q)]))
                             for q in itertools.combinations(range(5), 4))
     chosen.append(int(np.argmax(scores)))
-    return np.sort(seen[chosen])
+    return seen[chosen]
 
 
 def angle_error(known, computed) -> np.ndarray:
@@ -138,9 +160,9 @@ def angle_error(known, computed) -> np.ndarray:
 
 
 def reference_rules(sequences: dict, cases) -> tuple:
-    """Table VII under both rules for the five reference points, per case ``(name, views)``:
-    the conditioning search (:func:`choose_reference_points`) and the rule by hand
-    (:func:`hand_rule_reference`).  Returns a summary frame (one row per case and rule: the
+    """Table VII under three rules for the five reference points, per case ``(name, views)``:
+    the conditioning search (:func:`choose_reference_points`), the same refined by swaps to a
+    local optimum of the conditioning, and the rule by hand (:func:`hand_rule_reference`).  Returns a summary frame (one row per case and rule: the
     reference, its :func:`conditioning` and :func:`summarize`) and the tables keyed by
     ``(name, views, rule)``.
 
@@ -148,14 +170,18 @@ def reference_rules(sequences: dict, cases) -> tuple:
     --------
     >>> sequence = simulated_sequence(n_points=20)
     >>> summary, tables = reference_rules({"sim": sequence}, [("sim", (0, 1, 2))])
-    >>> summary.index.tolist()
-    ['sim (0, 1, 2) / conditioning search', 'sim (0, 1, 2) / by hand']
+    >>> summary.index.tolist()          # doctest: +NORMALIZE_WHITESPACE
+    ['sim (0, 1, 2) / conditioning search',
+     'sim (0, 1, 2) / conditioning search, refined by swaps', 'sim (0, 1, 2) / by hand']
     """
     rows, tables = {}, {}
     for name, views in cases:
         sequence = sequences[name]
-        for rule, reference in (("conditioning search", choose_reference_points(sequence, views)),
-                                ("by hand", hand_rule_reference(sequence, views))):
+        for rule, reference in (
+                ("conditioning search", choose_reference_points(sequence, views)),
+                ("conditioning search, refined by swaps",
+                 choose_reference_points(sequence, views, refine=True)),
+                ("by hand", hand_rule_reference(sequence, views))):
             table = tables[name, views, rule] = table_seven(sequence, views, reference)
             rows[f"{name} {views} / {rule}"] = {
                 "reference": [int(r) for r in reference],
