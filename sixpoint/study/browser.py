@@ -2,8 +2,10 @@
 driven by selenium.  The browser test (``tests/test_browser.py``) and the explorer's latency
 benchmark drive the page through :class:`ExplorerPage`.
 
-Every wait here waits for a state of the page (the server answering, the kernel idle, the widget's
-output showing its text and a decoded figure); the timeout only bounds it.  Needs the ``test``
+Every wait here waits for a state of the page (the server answering, the kernel idle, the
+explorer -- the element of CSS class ``sixpoint-explorer`` -- showing its text and a decoded
+figure); the timeout only bounds it.  :meth:`ExplorerPage.timed_move` also reads the page's own
+clock, from a key going down to the frame painted with the new figure.  Needs the ``test``
 extra (selenium) and Debian's ``chromium`` and ``chromium-driver``; ``SIXPOINT_CHROMIUM`` and
 ``SIXPOINT_CHROMEDRIVER`` name other binaries.
 """
@@ -215,7 +217,7 @@ class ExplorerPage:
         return output
 
     def run_all(self) -> dict:
-        """Run every cell; the widget's first output, once shown in full."""
+        """Run every cell; the explorer's first output, once shown in full."""
         self.driver.execute_script(
             "window.jupyterapp.commands.execute('notebook:run-all-cells')")
         return self.wait.until(lambda d: self.shown(self.state()))
@@ -268,7 +270,7 @@ class ExplorerPage:
         return (max(first) - key) / 1000.0
 
     def wait_for_update(self, previous, readout=None, slider=0) -> dict:
-        """The widget's next output after ``previous``, once shown in full (and, given
+        """The explorer's next output after ``previous``, once shown in full (and, given
         ``readout``, with slider number ``slider`` reading it)."""
         def updated(_):
             state = self.state()
