@@ -46,3 +46,33 @@ def test_order_enters_the_conditioning():
     values = {round(real_data.conditioning(sequence.points[r], sequence.tracks(views, r)), 12)
               for r in rotations}
     assert len(values) > 1
+
+
+def test_conditioning_is_the_documented_determinants():
+    """The batch conditioning against the definition written out with the library's
+    normalising similarity: the smallest |det| of the unit-row normalised 4-point subsets in
+    3-D and 3-point subsets of image points 1-4 in every view."""
+    import itertools
+
+    import pytest
+
+    from sixpoint.collineations import normalizing_similarity
+    from sixpoint.simulation import random_problem
+
+    def unit_rows(points):
+        homogeneous = np.c_[points, np.ones(len(points))]
+        normal = homogeneous @ normalizing_similarity(homogeneous).T
+        return normal / np.linalg.norm(normal, axis=1, keepdims=True)
+
+    for seed in range(5):
+        problem = random_problem(rng=seed)
+        X, images = problem.points[:5], problem.views[:, :5]
+        space = unit_rows(X)
+        values = [abs(np.linalg.det(space[list(q)])) for q in itertools.combinations(range(5), 4)]
+        for image in images:
+            plane = unit_rows(image[:4])
+            values += [abs(np.linalg.det(plane[list(t)]))
+                       for t in itertools.combinations(range(4), 3)]
+        assert real_data.conditioning(X, images) == pytest.approx(min(values), rel=1e-12)
+    with pytest.raises(real_data.DegenerateConfigurationError):
+        real_data.conditioning(np.zeros((5, 3)), images)

@@ -53,3 +53,13 @@ def test_table_states_each_comparisons_verdict():
         "holds only if the noise is at least +-3.5 px"]
     assert table.xs("b")["verdict"].unique().tolist() == ["does not hold"]
     assert table.xs("a")["sign-test p"].tolist() == ["3.0e-01", "1.0e-09"]
+
+
+def test_the_peer_adds_its_columns_and_changes_nothing_else():
+    reading = Reading(views="mixed-50", levels="scaled")
+    kwargs = dict(levels=(1.5,), draws=30, rng=4)
+    alone = two_view_comparison_under("in_view", reading, **kwargs)
+    beside = two_view_comparison_under("in_view", reading, peer=True, **kwargs)
+    assert "two_views_opencv_median_rel_error" not in alone
+    assert beside["numpy_opencv_median_difference"].iloc[0] < 1e-4       # the two solvers agree
+    assert beside[alone.columns].equals(alone)

@@ -16,8 +16,9 @@ import itertools
 import numpy as np
 import pandas as pd
 
+from .._validation import DegenerateConfigurationError
 from ..batch import solve_three_views_batch
-from ..collineations import normalizing_similarity, space_collineation
+from ..collineations import space_collineation
 from ..epipolar import fundamental_matrix
 from .experiments import closest_in_batch
 from ..invariants import image_invariants, relation_residual, space_invariants
@@ -32,15 +33,36 @@ __all__ = ["best_reconstruction", "conditioning", "choose_reference_points", "ch
 
 
 def _unit_rows(points):
-    homogeneous = np.c_[points, np.ones(len(points))]
-    normal = homogeneous @ normalizing_similarity(homogeneous).T
-    return normal / np.linalg.norm(normal, axis=1, keepdims=True)
+    """Euclidean ``points`` (..., n, d) moved to centroid 0 and mean distance 1, made
+    homogeneous and scaled to unit rows (..., n, d+1); NaN where the points coincide."""
+    centred = points - points.mean(axis=-2, keepdims=True)
+    spread = np.linalg.norm(centred, axis=-1).mean(axis=-1)[..., None, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        normal = np.concatenate([centred / spread, np.ones(points.shape[:-1] + (1,))], axis=-1)
+        return normal / np.linalg.norm(normal, axis=-1, keepdims=True)
+
+
+def _conditioning_batch(points3d, images) -> np.ndarray:
+    """:func:`conditioning` of B bases at once: ``points3d`` (B, 5, 3), ``images`` (B, V, 5, 2)."""
+    space = _unit_rows(np.asarray(points3d, float))
+    plane = _unit_rows(np.asarray(images, float)[:, :, :4])
+    with np.errstate(invalid="ignore"):         # NaN rows (coinciding points) stay NaN
+        values = [np.abs(np.linalg.det(space[:, list(q)]))
+                  for q in itertools.combinations(range(5), 4)]
+        values += [np.abs(np.linalg.det(plane[:, :, list(t)])).min(axis=1)
+                   for t in itertools.combinations(range(4), 3)]
+    return np.min(values, axis=0)
 
 
 def conditioning(points3d, images) -> float:
     """Worst-case conditioning of a five-point basis: the smallest of the normalised 4-point
     determinants of the 3-D points (non-coplanarity) and of the 3-point determinants of image
     points 1-4 in every view (non-collinearity).  Larger is better; 0 is degenerate.
+
+    Raises
+    ------
+    DegenerateConfigurationError
+        The five 3-D points, or image points 1-4 of a view, coincide.
 
     Examples
     --------
@@ -49,12 +71,16 @@ def conditioning(points3d, images) -> float:
     >>> bool(0 < conditioning(problem.points[:5], problem.views[:, :5]) < 1)
     True
     """
-    space = _unit_rows(points3d)
-    values = [abs(np.linalg.det(space[list(q)])) for q in itertools.combinations(range(5), 4)]
-    for image in images:
-        plane = _unit_rows(image[:4])
-        values += [abs(np.linalg.det(plane[list(t)])) for t in itertools.combinations(range(4), 3)]
-    return float(min(values))
+    value = float(_conditioning_batch(np.asarray(points3d, float)[None],
+                                      np.asarray(images, float)[None])[0])
+    if np.isnan(value):
+        raise DegenerateConfigurationError("the basis points coincide")
+    return value
+
+
+def _tracks_batch(sequence, views, subsets):
+    """Pixels (B, V, 5, 2) of the points ``subsets`` (B, 5) in ``views``."""
+    return np.stack([sequence.corners[v][sequence.matches[subsets, v]] for v in views], axis=1)
 
 
 def choose_reference_points(sequence, views, samples=4000, rng=0, refine=False) -> np.ndarray:
@@ -81,25 +107,25 @@ def choose_reference_points(sequence, views, samples=4000, rng=0, refine=False) 
     >>> bool(score(refined) >= score(reference))
     True
     """
-    rng = np.random.default_rng(rng)
+    generator = np.random.default_rng(rng)
     seen = sequence.seen_in(views)
 
-    def score(subset):
-        return conditioning(sequence.points[subset], sequence.tracks(views, subset))
+    def scores(subsets):
+        subsets = np.asarray(subsets)
+        values = _conditioning_batch(sequence.points[subsets],
+                                     _tracks_batch(sequence, views, subsets))
+        return np.where(np.isnan(values), -np.inf, values)
 
-    best, best_score = None, -1.0
-    for _ in range(samples):
-        subset = rng.choice(seen, 5, replace=False)
-        value = score(subset)
-        if value > best_score:
-            best, best_score = subset, value
+    drawn = np.array([generator.choice(seen, 5, replace=False) for _ in range(samples)])
+    values = scores(drawn)
+    best, best_score = drawn[np.argmax(values)], values.max()
     while refine:
         moves = [np.r_[best[:i], p, best[i + 1:]] for i in range(5) for p in seen if p not in best]
         moves += [best[np.r_[0:i, 4, i + 1:4, i]] for i in range(4)]
-        value, trial = max(((score(m), tuple(m)) for m in moves), key=lambda move: move[0])
-        if value <= best_score:
+        values = scores(moves)
+        if values.max() <= best_score:
             break
-        best, best_score = np.array(trial), value
+        best, best_score = moves[int(np.argmax(values))], values.max()
     return np.asarray(best)
 
 

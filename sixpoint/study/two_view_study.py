@@ -74,7 +74,7 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
 
 
 def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5),
-                              draws=300, rng=0, seventh="as_sixth"):
+                              draws=300, rng=0, seventh="as_sixth", peer=False):
     """:func:`two_view_comparison` under a noise reading on a labelled rig: the seven points
     projected by the rig ``rig_label`` (:func:`sixpoint.study.rig_fit.load_rigs`) at the
     reading's image scale, and perturbed by ``reading``
@@ -82,7 +82,9 @@ def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5
     fresh one per level as the reading says.  A reading does not say what happens to a
     seventh point: ``seventh="as_sixth"`` perturbs it as the sixth point
     (:meth:`~sixpoint.study.noise_readings.NoiseReading.unit`), ``"exact"`` leaves it exact.
-    Both routes see the same noise on the six points, whichever ``seventh``.
+    Both routes see the same noise on the six points, whichever ``seventh``.  With ``peer``,
+    OpenCV's seven-point solver runs beside this project's as in :func:`two_view_comparison`
+    (notebook 07 shows that the two agree; without it, half the time).
 
     Raises
     ------
@@ -119,20 +121,23 @@ def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5
     records = []
     for noise in levels:
         drawn = scaled if noise_model.scaled else unit()
-        records.append(_level_record(noise, noise_model.perturb(exact7, drawn, noise)))
+        records.append(_level_record(noise, noise_model.perturb(exact7, drawn, noise), peer))
     return pd.DataFrame.from_records(records)
 
 
-def _level_record(noise, noisy):
-    """One level's row of :func:`two_view_comparison` from ``noisy`` views (draws, 3, 7, 2)."""
+def _level_record(noise, noisy, peer=True):
+    """One level's row of :func:`two_view_comparison` from ``noisy`` views (draws, 3, 7, 2);
+    without ``peer``, no OpenCV columns."""
     truth = ground_truth()
     draws = len(noisy)
     three, _ = closest_in_batch(solve_three_views_batch(noisy[:, :, :6]), truth)
     two_numpy, two_cv, differences = [], [], []
     for d in range(draws):
         x1, x2 = noisy[d, 0], noisy[d, 1]
-        ours, theirs = seven_point_fundamental(x1, x2), opencv_seven_point(x1, x2)
-        for Fs, out in ((ours, two_numpy), (theirs, two_cv)):
+        routes = [(seven_point_fundamental(x1, x2), two_numpy)]
+        if peer:
+            routes.append((opencv_seven_point(x1, x2), two_cv))
+        for Fs, out in routes:
             candidates = []
             for F in Fs:
                 try:
@@ -140,11 +145,15 @@ def _level_record(noise, noisy):
                 except DegenerateConfigurationError:
                     pass
             out.append(_closest(candidates, truth))
-        differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1]) / np.linalg.norm(truth))
+        if peer:
+            differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1])
+                               / np.linalg.norm(truth))
     record = {"noise": noise}
     errors = {}
-    for name, values in (("three_views", three), ("two_views_numpy", np.array(two_numpy)),
-                         ("two_views_opencv", np.array(two_cv))):
+    routes = [("three_views", three), ("two_views_numpy", np.array(two_numpy))]
+    if peer:
+        routes.append(("two_views_opencv", np.array(two_cv)))
+    for name, values in routes:
         relative = np.linalg.norm(values - truth, axis=1) / np.linalg.norm(truth)
         errors[name] = relative = np.where(np.isnan(relative), np.inf, relative)
         record[f"{name}_median_rel_error"] = float(np.median(relative))
@@ -154,8 +163,9 @@ def _level_record(noise, noisy):
     ties = int(np.sum(errors["three_views"] == errors["two_views_numpy"]))
     record["three_views_win_share"] = wins / (draws - ties)
     record["sign_test_p"] = float(binomtest(wins, draws - ties).pvalue)
-    record["numpy_opencv_median_difference"] = float(np.nanmedian(differences))
-    record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
+    if peer:
+        record["numpy_opencv_median_difference"] = float(np.nanmedian(differences))
+        record["numpy_opencv_within_1e-6"] = float(np.mean(np.array(differences) < 1e-6))
     return record
 
 
@@ -217,7 +227,8 @@ def comparison_table(comparisons: dict) -> pd.DataFrame:
                "three_views_win_share": "share won by three views"}
     frames = []
     for label, comparison in comparisons.items():
-        frame = comparison.set_index("noise")[list(columns)].rename(columns=columns)
+        present = [c for c in columns if c in comparison]     # the peer's, when it ran
+        frame = comparison.set_index("noise")[present].rename(columns=columns)
         frame["sign-test p"] = [f"{p:.1e}" for p in comparison["sign_test_p"]]
         holds, condition = _judgement(comparison)
         frame["verdict"] = ("holds" if holds else f"holds only if {condition}" if condition
