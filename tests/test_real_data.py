@@ -21,7 +21,7 @@ def test_refined_search_ends_at_a_local_optimum_of_the_conditioning():
     assert score(refined) >= score(sampled)
     for i in range(5):
         for p in set(seen.tolist()) - set(refined.tolist()):
-            assert score(np.r_[refined[:i], p, refined[i + 1:]]) <= score(refined)
+            assert score(np.r_[refined[:i], p, refined[i + 1:]]) <= score(refined) * (1 + 1e-9)
 
 
 def test_search_returns_the_ordered_subset_it_scored():
@@ -76,3 +76,21 @@ def test_conditioning_is_the_documented_determinants():
         assert real_data.conditioning(X, images) == pytest.approx(min(values), rel=1e-12)
     with pytest.raises(real_data.DegenerateConfigurationError):
         real_data.conditioning(np.zeros((5, 3)), images)
+
+
+def test_refining_ignores_gains_below_rounding(monkeypatch):
+    """A move whose gain is rounding (here 1e-12 relative, as reordering the points of the
+    minimising determinant gives) is not taken, so the result does not depend on the machine:
+    with every better basis capped a hair above the sampled one, refining keeps the sample."""
+    sequence = real_data.simulated_sequence(n_points=25)
+    views = (0, 1, 2)
+    sampled = real_data.choose_reference_points(sequence, views, samples=20)
+    assert (real_data.choose_reference_points(sequence, views, samples=20, refine=True).tolist()
+            != sampled.tolist())                            # there are better bases
+    batch = real_data._conditioning_batch
+    best = batch(sequence.points[sampled][None],
+                 real_data._tracks_batch(sequence, views, sampled[None]))[0]
+    monkeypatch.setattr(real_data, "_conditioning_batch",
+                        lambda *a: np.minimum(batch(*a), best * (1 + 1e-12)))
+    refined = real_data.choose_reference_points(sequence, views, samples=20, refine=True)
+    assert refined.tolist() == sampled.tolist()

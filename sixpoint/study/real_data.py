@@ -78,6 +78,12 @@ def conditioning(points3d, images) -> float:
     return value
 
 
+#: The relative gain in conditioning a refining move must bring: moves that only reorder the
+#: minimising determinant's points change it by rounding, which would make the result
+#: depend on the machine.
+_GAIN = 1e-9
+
+
 def _tracks_batch(sequence, views, subsets):
     """Pixels (B, V, 5, 2) of the points ``subsets`` (B, 5) in ``views``."""
     return np.stack([sequence.corners[v][sequence.matches[subsets, v]] for v in views], axis=1)
@@ -92,9 +98,9 @@ def choose_reference_points(sequence, views, samples=4000, rng=0, refine=False) 
     invariant.  The order is part of the basis (the first four points are the image basis) and
     of its conditioning, so the subset is returned in the order scored.  With ``refine``, the
     best subset is then improved by moves: while replacing one of its points by another seen
-    point, or exchanging the fifth point with one of the first four, raises the conditioning,
-    the best such move is made (a local optimum of the conditioning, never below the sampled
-    one).
+    point, or exchanging the fifth point with one of the first four, raises the conditioning
+    (by more than a relative 1e-9, above rounding), the best such move is made (a local optimum
+    of the conditioning, never below the sampled one).
 
     Examples
     --------
@@ -123,7 +129,7 @@ def choose_reference_points(sequence, views, samples=4000, rng=0, refine=False) 
         moves = [np.r_[best[:i], p, best[i + 1:]] for i in range(5) for p in seen if p not in best]
         moves += [best[np.r_[0:i, 4, i + 1:4, i]] for i in range(4)]
         values = scores(moves)
-        if values.max() <= best_score:
+        if values.max() <= best_score * (1 + _GAIN):
             break
         best, best_score = moves[int(np.argmax(values))], values.max()
     return np.asarray(best)
