@@ -16,7 +16,8 @@ from pathlib import Path
 
 import pytest
 
-from sixpoint.study.browser import ExplorerPage, browser_binaries, chromium, jupyterlab
+from sixpoint.study.browser import (ExplorerPage, browser_binaries, chromium, jupyterlab,
+                                    one_cell_notebook)
 
 NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "06_explorer.ipynb"
 
@@ -101,10 +102,9 @@ def test_explorer_shows_an_error_and_clears_it(tmp_path):
     good update clears it (here ``explore`` is made to fail at 2.5 px)."""
     pytest.importorskip("jupyterlab")
     pytest.importorskip("selenium")
-    import nbformat
     from selenium.webdriver.common.keys import Keys
 
-    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(
+    path = one_cell_notebook(
         "import sixpoint.study.explorer as explorer\n"
         "good = explorer.explore\n"
         "def failing(noise, *args, **kwargs):\n"
@@ -112,11 +112,8 @@ def test_explorer_shows_an_error_and_clears_it(tmp_path):
         "        raise ZeroDivisionError('made to fail at 2.5 px')\n"
         "    return good(noise, *args, **kwargs)\n"
         "explorer.explore = failing\n"
-        "explorer.widget()")])
-    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                       "language": "python"}
-    path = tmp_path / "failing_explorer.ipynb"
-    nbformat.write(notebook, path)
+        "explorer.widget()",
+        tmp_path / "failing_explorer.ipynb")
     with jupyterlab(path, tmp_path / "lab") as url, chromium(tmp_path / "chromium") as driver:
         page = ExplorerPage(driver, url)
         first = page.run_all()

@@ -22,7 +22,8 @@ import time
 import urllib.request
 from pathlib import Path
 
-__all__ = ["TIMEOUT", "browser_binaries", "jupyterlab", "chromium", "ExplorerPage"]
+__all__ = ["TIMEOUT", "browser_binaries", "one_cell_notebook", "jupyterlab", "chromium",
+           "ExplorerPage"]
 
 #: Seconds that bound each wait (server, kernel, run-all, one update).
 TIMEOUT = 240
@@ -38,6 +39,26 @@ def browser_binaries():
     """
     return (os.environ.get("SIXPOINT_CHROMIUM") or shutil.which("chromium"),
             os.environ.get("SIXPOINT_CHROMEDRIVER") or shutil.which("chromedriver"))
+
+
+def one_cell_notebook(code, path):
+    """Write a notebook of one code cell ``code`` for the Python 3 kernel to ``path``; returns
+    the path (for :func:`jupyterlab`).
+
+    Examples
+    --------
+    >>> import nbformat, pathlib, tempfile
+    >>> path = one_cell_notebook("1 + 1", pathlib.Path(tempfile.mkdtemp()) / "one.ipynb")
+    >>> nbformat.read(path, as_version=4).cells[0].source
+    '1 + 1'
+    """
+    import nbformat
+
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code)])
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    nbformat.write(notebook, path)
+    return path
 
 
 def _free_port():
@@ -222,13 +243,17 @@ class ExplorerPage:
             "window.jupyterapp.commands.execute('notebook:run-all-cells')")
         return self.wait.until(lambda d: self.shown(self.state()))
 
-    def press(self, key, slider=0):
-        """Focus slider number ``slider`` and press ``key`` (a selenium ``Keys`` value)."""
+    def _focus(self, slider):
+        """Slider number ``slider``'s handle, clicked (focused)."""
         from selenium.webdriver.common.by import By
 
         handle = self.driver.find_elements(By.CSS_SELECTOR, ".noUi-handle")[slider]
         handle.click()
-        handle.send_keys(key)
+        return handle
+
+    def press(self, key, slider=0):
+        """Focus slider number ``slider`` and press ``key`` (a selenium ``Keys`` value)."""
+        self._focus(slider).send_keys(key)
 
     def timed_move(self, key, previous, readout=None, slider=0):
         """Press ``key`` on slider number ``slider`` and wait for the next output after
@@ -237,10 +262,7 @@ class ExplorerPage:
         with both the output's figure decoded and its text shown, and ``round_trip`` on this
         process's clock from sending the key to seeing the output in full (which adds
         WebDriver's round trips, the polling and the kernel's turning idle)."""
-        from selenium.webdriver.common.by import By
-
-        handle = self.driver.find_elements(By.CSS_SELECTOR, ".noUi-handle")[slider]
-        handle.click()
+        handle = self._focus(slider)
         self.driver.execute_script(_CLOCK)
         start = time.perf_counter()
         handle.send_keys(key)

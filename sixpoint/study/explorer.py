@@ -294,9 +294,9 @@ class ExplorerFigure:
 
     def png(self) -> bytes:
         """The figure as PNG, as the widget shows it: the background (everything an update
-        does not change) drawn once per set of titles and axes' boxes and cached, what an update changes
-        drawn over it (blitting), no tight bounding box (the layout is fixed), fast
-        compression.  Up to the order in which overlapping lines and frames are drawn, the
+        does not change) drawn once per set of titles and axes' boxes and cached, what an
+        update changes drawn over it (blitting), no tight bounding box (the layout is fixed),
+        fast compression.  Up to the order in which overlapping lines and frames are drawn, the
         pixels are those of ``figure.savefig``.
         """
         from PIL import Image

@@ -139,20 +139,17 @@ def browser_comparison(moves=6, rounds=2, variants=None) -> dict:
     >>> browser_comparison(moves=5, rounds=1)                       # doctest: +SKIP
     {'explorer: Image and HTML widgets, blitted figure': array([[0.07, 0.12], ...
     """
-    import nbformat
+    from .browser import one_cell_notebook
 
     names = list(VARIANTS) if variants is None else list(variants)
     results = {name: [] for name in names}
     with tempfile.TemporaryDirectory() as folder:
-        for number, name in enumerate(names):
-            notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(VARIANTS[name])])
-            notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                               "language": "python"}
-            nbformat.write(notebook, pathlib.Path(folder) / f"variant_{number}.ipynb")
+        paths = {name: one_cell_notebook(VARIANTS[name],
+                                         pathlib.Path(folder) / f"variant_{number}.ipynb")
+                 for number, name in enumerate(names)}
         for _ in range(rounds):
-            for number, name in enumerate(names):
-                results[name].append(browser_latency(
-                    moves, pathlib.Path(folder) / f"variant_{number}.ipynb"))
+            for name in names:
+                results[name].append(browser_latency(moves, paths[name]))
     return {name: np.concatenate(times) for name, times in results.items()}
 
 

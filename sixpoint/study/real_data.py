@@ -42,16 +42,21 @@ def _unit_rows(points):
         return normal / np.linalg.norm(normal, axis=-1, keepdims=True)
 
 
+def _space_conditioning(points3d) -> np.ndarray:
+    """The smallest normalised 4-point determinant of each of B five-point sets (B, 5, 3)."""
+    space = _unit_rows(np.asarray(points3d, float))
+    with np.errstate(invalid="ignore"):         # NaN rows (coinciding points) stay NaN
+        return np.min([np.abs(np.linalg.det(space[:, list(q)]))
+                       for q in itertools.combinations(range(5), 4)], axis=0)
+
+
 def _conditioning_batch(points3d, images) -> np.ndarray:
     """:func:`conditioning` of B bases at once: ``points3d`` (B, 5, 3), ``images`` (B, V, 5, 2)."""
-    space = _unit_rows(np.asarray(points3d, float))
     plane = _unit_rows(np.asarray(images, float)[:, :, :4])
-    with np.errstate(invalid="ignore"):         # NaN rows (coinciding points) stay NaN
-        values = [np.abs(np.linalg.det(space[:, list(q)]))
-                  for q in itertools.combinations(range(5), 4)]
-        values += [np.abs(np.linalg.det(plane[:, :, list(t)])).min(axis=1)
-                   for t in itertools.combinations(range(4), 3)]
-    return np.min(values, axis=0)
+    with np.errstate(invalid="ignore"):
+        values = [np.abs(np.linalg.det(plane[:, :, list(t)])).min(axis=1)
+                  for t in itertools.combinations(range(4), 3)]
+    return np.minimum(_space_conditioning(points3d), np.min(values, axis=0))
 
 
 def conditioning(points3d, images) -> float:
@@ -160,12 +165,9 @@ def hand_rule_reference(sequence, views) -> np.ndarray:
                                                axis=1))))
     normal = np.cross(X[chosen[1]] - X[chosen[0]], X[chosen[2]] - X[chosen[0]])
     chosen.append(int(np.argmax(np.abs(offset @ normal))))
+    candidates = [k for k in range(len(X)) if k not in chosen]
     scores = np.full(len(X), -1.0)
-    for k in range(len(X)):
-        if k not in chosen:
-            space = _unit_rows(X[chosen + [k]])
-            scores[k] = min(abs(np.linalg.det(space[list(q)]))
-                            for q in itertools.combinations(range(5), 4))
+    scores[candidates] = _space_conditioning(np.stack([X[chosen + [k]] for k in candidates]))
     chosen.append(int(np.argmax(scores)))
     return seen[chosen]
 
@@ -194,9 +196,10 @@ def angle_error(known, computed) -> np.ndarray:
 def reference_rules(sequences: dict, cases) -> tuple:
     """Table VII under three rules for the five reference points, per case ``(name, views)``:
     the conditioning search (:func:`choose_reference_points`), the same refined by swaps to a
-    local optimum of the conditioning, and the rule by hand (:func:`hand_rule_reference`).  Returns a summary frame (one row per case and rule: the
-    reference, its :func:`conditioning` and :func:`summarize`) and the tables keyed by
-    ``(name, views, rule)``.
+    local optimum of the conditioning, and the rule by hand (:func:`hand_rule_reference`).
+    Returns a summary frame (one row per case and rule: the reference, its
+    :func:`conditioning` and :func:`summarize`) and the tables keyed by ``(name, views,
+    rule)``.
 
     Examples
     --------
