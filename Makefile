@@ -38,7 +38,7 @@ RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS))
 # first; then the notebooks, which write disjoint files under figures/, two at a time (2 cores).
 reproduce: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
-	$(PY) -m sixpoint.study.protocol_search
+	$(PY) -m sixpoint.study.simulated.protocol
 	$(MAKE) -j2 $(addprefix execute/,$(RUN_NOTEBOOKS))
 
 execute/%.ipynb: $(STAMP)

@@ -62,7 +62,7 @@ def space_canonical_point(X) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.study.experiments import paper_points
+    >>> from sixpoint.study.simulated.experiments import paper_points
     >>> P = space_canonical_point(paper_points())
     >>> [round(float(v), 6) for v in P[:3] / P[3]]
     [0.526421, 1.880619, 0.745763]

@@ -5,7 +5,7 @@ method.  The two-view route here: the seven-point F (up to three), canonical cam
 ``P1 = [I | 0]``, ``P2 = [[e']_x F | e']``, triangulation of the six points, and the space
 collineation.  F comes from :func:`seven_point_fundamental` (numpy: the null space of the 7 x 9
 system and the cubic ``det(a F1 + (1 - a) F2) = 0``); the study compares it with OpenCV's
-``findFundamentalMat(..., cv2.FM_7POINT)`` (:mod:`sixpoint.study.two_view_study`).
+``findFundamentalMat(..., cv2.FM_7POINT)`` (:mod:`sixpoint.study.beyond.two_view_study`).
 """
 
 from __future__ import annotations

@@ -112,7 +112,7 @@ def verify_sequence(name: str, directory=None, entries=None) -> None:
     >>> verify_sequence("merton_college_I", folder, {"merton_college_I/p3d": (7, "0" * 64)})
     Traceback (most recent call last):
     ...
-    sixpoint.vgg.VGGDataCorrupt: the merton_college_I sequence differs from the manifest (sixpoint/vgg_manifest.csv): merton_college_I/p3d has 6 bytes, the manifest 7; fetch a fresh copy (python -m sixpoint.study.vgg_data fetch)
+    sixpoint.vgg.VGGDataCorrupt: the merton_college_I sequence differs from the manifest (sixpoint/vgg_manifest.csv): merton_college_I/p3d has 6 bytes, the manifest 7; fetch a fresh copy (python -m sixpoint.study.real.vgg_data fetch)
     """
     root = data_directory() if directory is None else pathlib.Path(directory)
     entries = manifest() if entries is None else entries
@@ -142,7 +142,7 @@ def verify_sequence(name: str, directory=None, entries=None) -> None:
     if problems:
         raise VGGDataCorrupt(f"the {name} sequence differs from the manifest "
                              f"(sixpoint/vgg_manifest.csv): {'; '.join(problems)}; fetch a "
-                             "fresh copy (python -m sixpoint.study.vgg_data fetch)")
+                             "fresh copy (python -m sixpoint.study.real.vgg_data fetch)")
     _VERIFIED.add(key)
 
 

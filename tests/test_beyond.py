@@ -8,11 +8,11 @@ from sixpoint.basis_order import best_basis_order, candidate_orders
 from sixpoint.reconstruction import reprojection_errors
 from sixpoint.robust import bundle_adjust, ransac_three_views
 from sixpoint.robust.ransac import required_iterations
-from sixpoint.study.robust_studies import choose_by_fourth_view, choose_by_seventh_point
+from sixpoint.study.beyond.robust_studies import choose_by_fourth_view, choose_by_seventh_point
 from sixpoint.self_calibration import reference_calibration, self_calibrate
 from sixpoint.solve import closest_solution
 from sixpoint.simulation import random_problem
-from sixpoint.study.two_view_study import opencv_seven_point
+from sixpoint.study.beyond.two_view_study import opencv_seven_point
 from sixpoint.two_view import invariants_from_fundamental, seven_point_fundamental
 
 
@@ -224,7 +224,7 @@ class TestSelfCalibration:
 
     def test_critical_orbital_rig_raises(self):
         """The nine-view rig's cameras orbit one axis: two null vectors, no focal length."""
-        from sixpoint.study import experiments
+        from sixpoint.study.simulated import experiments
         views = experiments.exact_views()[[0, 4, 8]]
         rig = closest_solution(solve_three_views(views), experiments.ground_truth())
         with pytest.raises(DegenerateConfigurationError, match="2-dimensional null space"):

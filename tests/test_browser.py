@@ -1,4 +1,4 @@
-"""The explorer notebook in a real browser (:mod:`sixpoint.study.browser`): JupyterLab on a free
+"""The explorer notebook in a real browser (:mod:`sixpoint.study.explorer.browser`): JupyterLab on a free
 local port, the notebook opened in headless Chromium, run all, the noise slider moved one step
 (timed as the latency benchmark times it), and the explorer checked for exactly one figure, the
 new solutions and no error.
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from sixpoint.study.browser import (ExplorerPage, browser_binaries, chromium, jupyterlab,
+from sixpoint.study.explorer.browser import (ExplorerPage, browser_binaries, chromium, jupyterlab,
                                     one_cell_notebook)
 
 NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "06_explorer.ipynb"
@@ -105,7 +105,7 @@ def test_explorer_shows_an_error_and_clears_it(tmp_path):
     from selenium.webdriver.common.keys import Keys
 
     path = one_cell_notebook(
-        "import sixpoint.study.explorer as explorer\n"
+        "import sixpoint.study.explorer.app as explorer\n"
         "good = explorer.explore\n"
         "def failing(noise, *args, **kwargs):\n"
         "    if noise == 2.5:\n"

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from sixpoint.study import claims
-from sixpoint.study.experiments import exact_views
-from sixpoint.study.protocol_search import Reading
+from sixpoint.study.simulated import claims
+from sixpoint.study.simulated.experiments import exact_views
+from sixpoint.study.simulated.protocol import Reading
 
 
 def test_quiet_shared_noise_degrades_gracefully_and_finds_the_truth():

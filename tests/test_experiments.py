@@ -1,9 +1,11 @@
 import numpy as np
 import pytest
 
-from sixpoint.study import experiments, paper_tables
+from sixpoint.study import paper_tables
+from sixpoint.study.real import real_data
+from sixpoint.study.simulated import experiments
 from sixpoint.error_model import first_order_sd
-from sixpoint.study.rig import RIG_CAMERAS, format_rig, nine_view_rig
+from sixpoint.study.simulated.rig import RIG_CAMERAS, format_rig, nine_view_rig
 
 
 class TestRig:
@@ -124,7 +126,7 @@ def test_batched_jacobian_agrees_with_scalar_central_differences():
 def test_angle_error_stays_finite_near_the_plane_at_infinity():
     """Near T = 0 the invariants blow up and so does their relative error; the angle between
     the homogeneous points does not: +-100 are the same point nearly at infinity."""
-    from sixpoint.study.real_data import angle_error
+    from sixpoint.study.real.real_data import angle_error
     known, computed = np.array([100.0, 0.0, 0.0]), np.array([-100.0, 0.0, 0.0])
     assert np.linalg.norm(computed - known) / np.linalg.norm(known) == 2.0
     assert angle_error(known, computed) < 1.2
@@ -132,6 +134,6 @@ def test_angle_error_stays_finite_near_the_plane_at_infinity():
 
 
 def test_the_papers_table_seven_errors():
-    errors = paper_tables.table_seven_errors()
+    errors = real_data.table_seven_errors()
     assert len(errors) == 7 and errors["rel_error"].max() < 0.1
     assert errors["angle_deg"].median() < 1.0

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import sixpoint
-from sixpoint.study.explorer import explore
+from sixpoint.study.explorer.app import explore
 
 
 class TestExplore:
@@ -68,8 +68,8 @@ class TestExplorerFigure:
     def test_updated_in_place(self):
         """Updates change the artists' data, not the figure: the same axes and artists, and
         each image panel's offsets drawn magnified."""
-        from sixpoint.study.explorer import OFFSET_MAGNIFICATION, ExplorerFigure
-        from sixpoint.study.protocol_search import Reading
+        from sixpoint.study.explorer.app import OFFSET_MAGNIFICATION, ExplorerFigure
+        from sixpoint.study.simulated.protocol import Reading
         figure = ExplorerFigure()
         first = explore(noise=0.5, triplet=(1, 2, 3), reading=Reading(), draws=20, plot=False)
         figure.update(first)
@@ -84,8 +84,8 @@ class TestExplorerFigure:
         assert figure.png()[:4] == b"\x89PNG"
 
     def test_printed_entry_beside_the_band(self):
-        from sixpoint.study.explorer import summary
-        from sixpoint.study.protocol_search import Reading
+        from sixpoint.study.explorer.app import summary
+        from sixpoint.study.simulated.protocol import Reading
         out = explore(noise=2.5, triplet=(7, 8, 9), reading=Reading(views="shared"), draws=50,
                       plot=False)
         assert out.printed["table"] == "V" and len(out.printed["value"]) == 3
@@ -97,8 +97,8 @@ class TestExplorerFigure:
         rig) is byte for byte that of a fresh figure showing the last one: the cached
         background follows the titles and the axes' boxes, and every moving artist is
         redrawn."""
-        from sixpoint.study.explorer import ExplorerFigure
-        from sixpoint.study.protocol_search import Reading
+        from sixpoint.study.explorer.app import ExplorerFigure
+        from sixpoint.study.simulated.protocol import Reading
         sequence = [explore(noise=0.5, triplet=(1, 2, 3), reading=Reading(), draws=20,
                             plot=False),
                     explore(noise=4.5, triplet=(7, 8, 9), reading=Reading(views="shared"),
@@ -120,8 +120,8 @@ class TestExplorerFigure:
         lines and frames its pixels are those of savefig (under 0.5 % of them differ)."""
         from PIL import Image
 
-        from sixpoint.study.explorer import ExplorerFigure
-        from sixpoint.study.protocol_search import Reading
+        from sixpoint.study.explorer.app import ExplorerFigure
+        from sixpoint.study.simulated.protocol import Reading
         figure = ExplorerFigure()
         for noise, triplet in ((0.5, (1, 2, 3)), (4.5, (4, 5, 6))):
             figure.update(explore(noise=noise, triplet=triplet, reading=Reading(views="shared"),
@@ -136,7 +136,7 @@ class TestExplorerFigure:
 
 class TestWidget:
     def test_a_move_updates_figure_and_text_in_place(self):
-        from sixpoint.study.explorer import widget
+        from sixpoint.study.explorer.app import widget
         box = widget()
         controls, figure, text, errors = box.children
         before = (bytes(figure.value), text.value)
@@ -148,7 +148,7 @@ class TestWidget:
     def test_an_update_that_raises_is_not_swallowed(self, monkeypatch):
         """Outside IPython the error propagates (in a kernel the Output widget shows its
         traceback); after an error, a good update clears the error output."""
-        import sixpoint.study.explorer as explorer
+        import sixpoint.study.explorer.app as explorer
         box = explorer.widget()
         controls, figure, text, errors = box.children
         good = explorer.explore
@@ -169,7 +169,7 @@ def test_benchmark_variants_build_an_explorer_the_harness_finds(name, capsys):
     the classes the harness looks for and the noise slider first."""
     import ipywidgets as widgets
 
-    from sixpoint.study.explorer_benchmark import VARIANTS
+    from sixpoint.study.explorer.benchmark import VARIANTS
     *body, last = VARIANTS[name].strip().splitlines()
     namespace = {}
     exec("\n".join(body), namespace)

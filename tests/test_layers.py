@@ -83,7 +83,7 @@ def test_the_wheel_ships_every_data_file():
 def test_study_data_is_read_through_importlib_resources():
     from importlib.resources import files
 
-    from sixpoint.study.rig import DATA_DIR
+    from sixpoint.study.simulated.rig import DATA_DIR
     assert DATA_DIR == files("sixpoint.study.data")
     assert (DATA_DIR / "six_points.csv").is_file()
 
@@ -108,3 +108,94 @@ def test_the_lock_pins_every_declared_dependency():
         name = re.sub(r"[-_.]+", "-", requirement.name).lower()
         assert name in pins, f"{requirement.name} is declared but not pinned"
         assert requirement.specifier.contains(pins[name]), (requirement, pins[name])
+
+
+#: The study's rooms, each allowed to import only the rooms listed for it: the paper's printed
+#: facts and the notebooks' helpers at the ground, Sec. VI-A (simulated) and Sec. VI-B/VII
+#: (real) on them side by side, what goes past the paper and the explorer above, and the
+#: study's face (``reproduce``, the command) on top.
+ROOMS = {
+    "ground": set(),
+    "simulated": {"ground"},
+    "real": {"ground"},
+    "beyond": {"ground", "simulated", "real"},
+    "explorer": {"ground", "simulated"},
+    "face": {"ground", "simulated", "real", "beyond", "explorer"},
+}
+GROUND = {"paper_tables", "report", "closest", "data"}
+
+
+def room_of(name):
+    parts = name.split(".")[2:]
+    if not parts:
+        return "face"
+    if parts[0] in ROOMS:
+        return parts[0]
+    return "ground" if parts[0] in GROUND else "face"
+
+
+def study_graph():
+    """module -> the study's modules it imports (absolute names, at any depth)."""
+    study = PACKAGE / "study"
+    names = {}
+    for path in sorted(study.rglob("*.py")):
+        relative = path.relative_to(PACKAGE.parent).with_suffix("")
+        name = ".".join(relative.parts)
+        names[name[:-len(".__init__")] if name.endswith(".__init__") else name] = path
+    graph = {}
+    for name, path in names.items():
+        found = set()
+        for module in imported_modules(path, name):
+            while module and module not in names:
+                module = module.rpartition(".")[0]
+            if module and module.startswith("sixpoint.study") and module != name:
+                found.add(module)
+        graph[name] = found
+    return graph
+
+
+def upward_imports(graph):
+    return sorted(f"{a} ({room_of(a)}) imports {b} ({room_of(b)})" for a, targets in graph.items()
+                  for b in targets if room_of(b) != room_of(a)
+                  and room_of(b) not in ROOMS[room_of(a)])
+
+
+def circles(graph):
+    """Every module that lies on a cycle of imports (a package's face, an ``__init__`` that
+    hands on its modules' names, counts as a module like any other)."""
+    on_cycle = set()
+    for start in graph:
+        stack, seen = [start], set()
+        while stack:
+            node = stack.pop()
+            for nxt in graph.get(node, ()):
+                if nxt == start:
+                    on_cycle.add(start)
+                elif nxt not in seen and not (nxt.startswith(start + ".")
+                                              or start.startswith(nxt + ".")):
+                    seen.add(nxt)
+                    stack.append(nxt)
+    return sorted(on_cycle)
+
+
+def test_the_study_rooms_import_only_the_rooms_below_them():
+    assert not upward_imports(study_graph()), upward_imports(study_graph())
+
+
+def test_no_circle_of_imports_in_the_study():
+    assert not circles(study_graph()), circles(study_graph())
+
+
+def test_the_room_checks_can_fail():
+    """A ground module taking a room above it, and two modules importing each other, are found."""
+    graph = {"sixpoint.study.paper_tables": {"sixpoint.study.real.real_data"},
+             "sixpoint.study.real.real_data": {"sixpoint.study.paper_tables"},
+             "sixpoint.study.simulated.rig": {"sixpoint.study.beyond.plots"}}
+    assert len(upward_imports(graph)) == 2
+    assert circles(graph) == ["sixpoint.study.paper_tables", "sixpoint.study.real.real_data"]
+
+
+def test_the_study_top_level_stays_small():
+    """At most eight modules at the study's top level; the rest live in the rooms."""
+    top = [p.name for p in (PACKAGE / "study").glob("*.py")]
+    assert len(top) <= 8, top

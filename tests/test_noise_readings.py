@@ -3,8 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from sixpoint.study import rig_fit
-from sixpoint.study.noise_readings import READINGS, noise_covariance
+from sixpoint.study.simulated import rig_fit
+from sixpoint.study.simulated.noise_readings import READINGS, noise_covariance
 
 
 def unit(name, draws=2000, seed=0):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from sixpoint.study import real_data
+from sixpoint.study.real import real_data
 
 
 def test_refined_search_ends_at_a_local_optimum_of_the_conditioning():

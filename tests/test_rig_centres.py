@@ -4,8 +4,9 @@ committed fit in step with the code, its profiles, and the labelled rig made fro
 import numpy as np
 import pytest
 
-from sixpoint.study import rig_centres as rc
-from sixpoint.study import rig_fit
+from sixpoint.study import paper_tables
+from sixpoint.study.simulated import rig_centres as rc
+from sixpoint.study.simulated import rig_fit
 
 THETA = np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 10.0, 10.0, 9.5])
 
@@ -39,7 +40,7 @@ def test_uniqueness_hinge_counts_mismatches():
     the paper prints as unique give positive hinges, the others none."""
     views = rig_fit.rig_views()
     spurious, margin = rc._fingerprints(views[None])
-    unique = np.array([rig_fit.UNIQUE[t] for t in rc._TRIPLETS])
+    unique = np.array([paper_tables.UNIQUE[t] for t in rc._TRIPLETS])
     assert np.all(margin[0] < 0)
     hinge = rc.residuals(views[None])[0, 12:]
     assert np.all(hinge[unique] > 0) and np.all(hinge[~unique] == 0)

@@ -4,8 +4,8 @@ printed camera distances, and the bands and claims are computed from it."""
 import numpy as np
 
 from sixpoint import space_invariants
-from sixpoint.study import table_six
-from sixpoint.study.protocol_search import Reading
+from sixpoint.study.real import table_six
+from sixpoint.study.simulated.protocol import Reading
 
 
 def test_six_points_have_the_printed_ground_truth():

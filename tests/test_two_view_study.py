@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from sixpoint.study.noise_readings import NoiseReading
-from sixpoint.study.protocol_search import Reading
-from sixpoint.study.two_view_study import two_view_comparison_under
+from sixpoint.study.simulated.noise_readings import NoiseReading
+from sixpoint.study.simulated.protocol import Reading
+from sixpoint.study.beyond.two_view_study import two_view_comparison_under
 
 
 @pytest.mark.parametrize("points, perturbed", [((1, 2, 3, 4, 5, 6), [0, 1, 2, 3, 4, 5, 6]),
@@ -41,7 +41,7 @@ def test_both_routes_see_the_same_six_points_whatever_the_seventh():
 def test_table_states_each_comparisons_verdict():
     import pandas as pd
 
-    from sixpoint.study.two_view_study import comparison_table
+    from sixpoint.study.beyond.two_view_study import comparison_table
     base = {"three_views_median_rel_error": [0.01, 0.02], "two_views_numpy_median_rel_error":
             [0.01, 0.05], "two_views_opencv_median_rel_error": [0.01, 0.05],
             "three_views_within_10pct": [1.0, 1.0], "two_views_numpy_within_10pct": [1.0, 0.8]}

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from sixpoint import vgg
-from sixpoint.study import real_data
-from sixpoint.study.sequence_study import CUBE_CORNERS, sequence_views, table_six
+from sixpoint.study.real import real_data
+from sixpoint.study.real.sequence_study import CUBE_CORNERS, sequence_views, table_six
 from sixpoint.simulation import project, random_problem
 
 HAVE_DATA = bool(os.environ.get(vgg.ENVIRONMENT_VARIABLE)) and os.path.isdir(
@@ -115,7 +115,7 @@ class TestRealData:
         """Model House triplets and seeds on which classifying by the linear triangulation, or
         optimising only the samples that beat the best optimised count, stops at 75-88 % of the
         given cameras' inliers: at least 97 % here, at an RMS at most the given cameras'."""
-        from sixpoint.study.robust_benchmark import RMS_SLACK, benchmark
+        from sixpoint.study.beyond.robust_benchmark import RMS_SLACK, benchmark
         house = vgg.load_sequence("model_house")
         [row] = benchmark([(house, views)], threshold=2.0, seeds=(seed,))
         assert row["recovered"] >= 0.97 and row["rms"] <= row["given_rms"] + RMS_SLACK, row

@@ -14,7 +14,7 @@ import threading
 import pytest
 
 from sixpoint import vgg
-from sixpoint.study import vgg_data
+from sixpoint.study.real import vgg_data
 
 SHARED = os.environ.get(vgg.ENVIRONMENT_VARIABLE, "")
 needs_data = pytest.mark.skipif(

@@ -1,17 +1,61 @@
-"""The paper's printed Tables I-V (transcribed in ``data/paper/``) and checks on them."""
+"""What the paper prints, where every room of the study can take it: its six points and their
+ground truth (Sec. VI-A.1), its triplets and noise levels, its Tables I-VII (transcribed in
+``data/paper/``), the facts they state about the rig (which triplets have one real root, the
+spurious roots of Table II), and checks on them (the errata).
+"""
 
 from __future__ import annotations
+
+from importlib.resources import files
 
 import numpy as np
 import pandas as pd
 
-from .rig import DATA_DIR
+from ..invariants import space_invariants
 
-__all__ = ["load_paper_table", "printed_difference_check", "scaling_fit",
-           "table_six_statistics_check",
-           "table_seven_errors"]
+__all__ = ["DATA_DIR", "PAPER_DIR", "SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS",
+           "NOISE_LEVELS", "UNIQUE", "SPURIOUS_TRIPLETS", "paper_points", "ground_truth",
+           "load_paper_table", "printed_spurious", "printed_difference_check", "scaling_fit",
+           "table_six_statistics_check"]
 
+#: The study's data, through importlib.resources: the top-level ``data/`` in a checkout, the
+#: package ``sixpoint.study.data`` in a wheel.
+DATA_DIR = files("sixpoint.study.data")
 PAPER_DIR = DATA_DIR / "paper"
+#: The six points of Sec. VI-A.1 (cm), as printed.
+SIX_POINTS_FILE = DATA_DIR / "six_points.csv"
+TABLE_I_TRIPLETS = ((1, 2, 3), (4, 5, 6), (1, 3, 5), (5, 7, 9), (1, 4, 8), (2, 5, 8), (1, 5, 9))
+TABLE_II_TRIPLETS = ((4, 6, 7), (4, 5, 6), (5, 6, 7), (4, 5, 7))
+NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
+#: Triplets whose uniqueness the printed tables state: True where every printed value carries
+#: an asterisk (Tables I, II; Table IV's {4,5,6} up to +-3.5 px), False where none does.
+UNIQUE = {(4, 5, 6): True, (5, 7, 9): True, (4, 5, 7): True, (1, 2, 3): False,
+          (1, 4, 8): False, (2, 5, 8): False, (1, 5, 9): False, (4, 6, 7): False,
+          (5, 6, 7): False, (7, 8, 9): False}
+#: Triplets whose spurious roots Table II prints.
+SPURIOUS_TRIPLETS = ((4, 6, 7), (5, 6, 7))
+
+
+def paper_points() -> np.ndarray:
+    """The six points (6, 3) of Sec. VI-A.1, in cm, from ``data/six_points.csv``.
+
+    Examples
+    --------
+    >>> paper_points()[5].tolist()
+    [0.0, 12.0, 12.0]
+    """
+    return np.loadtxt(SIX_POINTS_FILE, delimiter=",", comments="#", skiprows=2)
+
+
+def ground_truth() -> np.ndarray:
+    """``(alpha, beta, gamma)`` of the paper's six points (3,).
+
+    Examples
+    --------
+    >>> np.round(ground_truth(), 6).tolist()
+    [0.526421, 1.880619, 0.745763]
+    """
+    return np.array(space_invariants(paper_points()))
 
 
 def load_paper_table(number: int) -> pd.DataFrame:
@@ -24,6 +68,25 @@ def load_paper_table(number: int) -> pd.DataFrame:
     """
     return pd.read_csv(PAPER_DIR / f"table{number}.csv", comment="#")
 
+
+
+def printed_spurious() -> dict:
+    """Table II's spurious roots: triplet -> (2, 3), the two printed roots that are not the
+    true one (the true one is the closest to the ground truth).
+
+    Examples
+    --------
+    >>> np.round(printed_spurious()[(4, 6, 7)][0], 3).tolist()
+    [-3.78, 0.425, -1.588]
+    """
+    table = load_paper_table(2)
+    truth = ground_truth()
+    roots = {}
+    for t in SPURIOUS_TRIPLETS:
+        rows = table[table["triplet"] == ",".join(map(str, t))][["alpha", "beta", "gamma"]]
+        values = rows.astype(float).to_numpy()
+        roots[t] = values[np.argsort(np.linalg.norm(values - truth, axis=1))[1:]]  # not the true
+    return roots
 
 def printed_difference_check(number: int) -> pd.DataFrame:
     """Recompute each printed ``d_i`` from the printed values, against the table's mean and
@@ -110,26 +173,3 @@ def table_six_statistics_check() -> pd.DataFrame:
                          "sd of the first 11 rows": first.std(ddof=1),
                          "sd of all 13 rows": rows.std(ddof=1)}).T
 
-
-def table_seven_errors() -> pd.DataFrame:
-    """The paper's own errors in Table VII: per set, the relative error of the computed
-    invariants against the known ones (``|computed - known| / |known|``, as this project
-    measures its Table VII analogue) and the angle between their homogeneous points (degrees,
-    :func:`sixpoint.study.real_data.angle_error`).
-
-    Examples
-    --------
-    >>> errors = table_seven_errors()
-    >>> len(errors), round(float(errors["rel_error"].median()), 3)
-    (7, 0.025)
-    """
-    from .real_data import angle_error
-
-    table = load_paper_table(7)
-    known = table[["known_alpha", "known_beta", "known_gamma"]].astype(float).to_numpy()
-    computed = table[["computed_alpha", "computed_beta", "computed_gamma"]].astype(float).to_numpy()
-    return pd.DataFrame({"set": table["set"],
-                         "rel_error": np.linalg.norm(computed - known, axis=1)
-                         / np.linalg.norm(known, axis=1),
-                         "angle_deg": angle_error(known, computed),
-                         "unique": table["computed_unique"].astype(bool)})

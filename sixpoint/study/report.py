@@ -6,9 +6,28 @@ import importlib
 import pathlib
 import platform
 
-__all__ = ["version_record", "default_output", "save_table", "save_figure", "tidy_notebook"]
+import numpy as np
+
+__all__ = ["significant", "version_record", "default_output", "save_table", "save_figure", "tidy_notebook"]
 
 PACKAGES = ("sixpoint", "numpy", "scipy", "sympy", "pandas", "matplotlib")
+
+
+def significant(values, digits=2):
+    """``values`` rounded to ``digits`` significant digits: Monte Carlo bands are drawn to the
+    digits the computation determines, so that a realisation classified differently by another
+    numeric back-end does not move a pixel.
+
+    Examples
+    --------
+    >>> significant([0.012345, 123.4, 0.0]).tolist()
+    [0.012, 120.0, 0.0]
+    """
+    values = np.asarray(values, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = 10.0 ** (np.floor(np.log10(np.abs(values))) - digits + 1)
+        return np.where(np.isfinite(scale) & (scale > 0), np.round(values / scale) * scale,
+                        values)
 
 
 def version_record(packages=PACKAGES) -> None:

@@ -14,27 +14,27 @@ __all__ = ["TABLES", "reproduce"]
 
 
 def _table_one(bar, out):
-    from .experiments import table_one
+    from .simulated.experiments import table_one
     from .report import save_table
     save_table(table_one(), "table1_ours", directory=out)
 
 
 def _table_two(bar, out):
-    from .experiments import table_two
+    from .simulated.experiments import table_two
     from .report import save_table
     save_table(table_two(), "table2_ours", directory=out)
 
 
 def _noise_table(triplet, number):
     def run(bar, out):
-        from .experiments import noise_table
+        from .simulated.experiments import noise_table
         from .report import save_table
         save_table(noise_table(triplet), f"table{number}_ours", directory=out)
     return run
 
 
 def _monte_carlo(bar, out):
-    from .experiments import monte_carlo_table
+    from .simulated.experiments import monte_carlo_table
     from .report import save_table
     triplets = {"1,2,3": (1, 2, 3), "4,5,6": (4, 5, 6), "7,8,9": (7, 8, 9)}
     for k, (label, t) in enumerate(bar(list(triplets.items()), "Monte Carlo, Tables III-V")):
@@ -43,8 +43,8 @@ def _monte_carlo(bar, out):
 
 
 def _distance(bar, out):
-    from .experiments import distance_study
-    from .plots import plot_distance
+    from .simulated.experiments import distance_study
+    from .simulated.plots import plot_distance
     from .report import save_figure, save_table
     study = distance_study(noise=1.5, draws=100, rng=7, progress=lambda it: bar(it, "84 triplets"))
     save_table(study, "distance_study", digits=5, directory=out)
@@ -53,13 +53,13 @@ def _distance(bar, out):
 
 def _table_six(bar, out):
     from .report import save_table
-    from .sequence_study import table_six
+    from .real.sequence_study import table_six
     save_table(table_six(noise=1.0), "table6_ours", digits=4, directory=out)
 
 
 def _table_seven(bar, out):
     from .. import vgg
-    from . import real_data
+    from .real import real_data
     from .report import save_table
     try:
         sequences = {n: vgg.load_sequence(n) for n in ("merton_college_I", "model_house")}

@@ -1,4 +1,4 @@
-"""Robust fitting on real tracks against the given cameras: ``python -m sixpoint.study.robust_benchmark``.
+"""Robust fitting on real tracks against the given cameras: ``python -m sixpoint.study.beyond.robust_benchmark``.
 
 For Merton College I (views 1-3) and every triplet of Model House views with at least 30 common
 points, and a few seeds: the points the given (ground-truth) cameras explain within the
@@ -8,7 +8,7 @@ of :func:`sixpoint.robust.fit_three_views` and of plain
 the fit's inlier RMS beside the given cameras' RMS on the same inliers, and the seconds taken.
 The goal: at least 97 % recovered and an RMS at most the given cameras', on every row.
 
-    python -m sixpoint.study.robust_benchmark [--threshold 2.0] [--seeds 0 1 2] [--every 1]
+    python -m sixpoint.study.beyond.robust_benchmark [--threshold 2.0] [--seeds 0 1 2] [--every 1]
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ import time
 import numpy as np
 import pandas as pd
 
-from .. import vgg
-from ..robust import fit_three_views, ransac_three_views
+from ... import vgg
+from ...robust import fit_three_views, ransac_three_views
 from .robust_studies import given_inliers, inlier_rms
 
 __all__ = ["RMS_SLACK", "triplets", "benchmark", "real_cases", "table"]
@@ -53,7 +53,7 @@ def benchmark(cases, threshold=2.0, seeds=(0, 1, 2), progress=False):
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> rows = benchmark([(simulated_sequence(n_points=30, noise=0.0), (0, 1, 2))], seeds=(0,))
     >>> rows[0]["recovered"], rows[0]["met"]
     (1.0, True)
@@ -87,7 +87,7 @@ def real_cases(merton, house, every=1):
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> toy = simulated_sequence(n_points=30)
     >>> [views for _, views in real_cases(toy, toy)]
     [(0, 1, 2), (0, 1, 2)]
@@ -101,7 +101,7 @@ def table(rows):
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> rows = benchmark([(simulated_sequence(n_points=30, noise=0.0), (0, 1, 2))], seeds=(0,))
     >>> table(rows)[["given_inliers", "inliers", "recovered", "met"]].to_numpy().tolist()
     [[30, 30, 1.0, True]]

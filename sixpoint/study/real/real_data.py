@@ -16,20 +16,20 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from .._validation import DegenerateConfigurationError
-from ..batch import solve_three_views_batch
-from ..collineations import space_collineation
-from ..epipolar import fundamental_matrix
-from .experiments import closest_in_batch
-from ..invariants import image_invariants, relation_residual, space_invariants
-from ..robust.fit import fit_three_views
-from ..reconstruction import reconstruct, reprojection_errors
-from ..solve import solve_three_views
+from ..._validation import DegenerateConfigurationError
+from ...batch import solve_three_views_batch
+from ...collineations import space_collineation
+from ...epipolar import fundamental_matrix
+from ..paper_tables import load_paper_table
+from ...invariants import image_invariants, relation_residual, space_invariants
+from ...robust.fit import fit_three_views
+from ...reconstruction import reconstruct, reprojection_errors
+from ...solve import solve_three_views
 
 __all__ = ["best_reconstruction", "conditioning", "choose_reference_points", "choose_sixth_point", "table_seven", "summarize",
            "simulated_sequence",
            "reconstruction_study", "epipolar_study", "model_check",
-           "hand_rule_reference", "angle_error", "reference_rules"]
+           "hand_rule_reference", "angle_error", "reference_rules", "table_seven_errors"]
 
 
 def _unit_rows(points):
@@ -245,7 +245,7 @@ def table_seven(sequence, views, reference) -> pd.DataFrame:
     views_batch = np.stack([sequence.tracks(views, reference + [p]) for p in others])
     known = np.array([space_invariants(sequence.points[reference + [p]]) for p in others])
     result = solve_three_views_batch(views_batch)
-    closest_all, counts = closest_in_batch(result, known)
+    closest_all, counts = result.closest(known), result.counts
     records = []
     for n, p in enumerate(others):
         closest, count = closest_all[n], counts[n]
@@ -442,8 +442,8 @@ def simulated_sequence(n_points=200, noise=0.5, rng=0, distance=6.0):
     >>> sequence.cameras.shape, len(sequence.seen_in([0, 1, 2]))
     ((3, 3, 4), 20)
     """
-    from ..simulation import random_problem
-    from ..vgg import Sequence
+    from ...simulation import random_problem
+    from ...vgg import Sequence
     generator = np.random.default_rng(rng)
     problem = random_problem(rng=generator, n_points=n_points, n_views=3, distance=distance)
     views = problem.views + generator.uniform(-noise, noise, problem.views.shape)
@@ -464,3 +464,25 @@ def best_reconstruction(sequence, views, solutions):
     True
     """
     return _best_solution(solutions, sequence.tracks(views))[1]
+
+
+def table_seven_errors() -> pd.DataFrame:
+    """The paper's own errors in Table VII: per set, the relative error of the computed
+    invariants against the known ones (``|computed - known| / |known|``, as this project
+    measures its Table VII analogue) and the angle between their homogeneous points (degrees,
+    :func:`angle_error`).
+
+    Examples
+    --------
+    >>> errors = table_seven_errors()
+    >>> len(errors), round(float(errors["rel_error"].median()), 3)
+    (7, 0.025)
+    """
+    table = load_paper_table(7)
+    known = table[["known_alpha", "known_beta", "known_gamma"]].astype(float).to_numpy()
+    computed = table[["computed_alpha", "computed_beta", "computed_gamma"]].astype(float).to_numpy()
+    return pd.DataFrame({"set": table["set"],
+                         "rel_error": np.linalg.norm(computed - known, axis=1)
+                         / np.linalg.norm(known, axis=1),
+                         "angle_deg": angle_error(known, computed),
+                         "unique": table["computed_unique"].astype(bool)})

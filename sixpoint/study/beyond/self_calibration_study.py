@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .._validation import DegenerateConfigurationError
-from ..invariants import space_invariants
-from ..self_calibration import self_calibrate
-from ..simulation import random_problem
-from ..solve import closest_solution, solve_three_views
+from ..._validation import DegenerateConfigurationError
+from ...invariants import space_invariants
+from ...self_calibration import self_calibrate
+from ...simulation import random_problem
+from ...solve import closest_solution, solve_three_views
 
 __all__ = ["noise_study"]
 

@@ -17,7 +17,7 @@ between its views) and the computed invariants, against the ground truth (3.1550
 * :data:`PORTIONS`: the image the object fills, read as a quarter of the area (256 px across)
   or a quarter of the width (128 px across);
 * :func:`table_bands`: every printed entry beside its central 95 % Monte Carlo band under a
-  noise reading (:class:`sixpoint.study.protocol_search.Reading` at +-1 px by default: "the
+  noise reading (:class:`sixpoint.study.simulated.protocol.Reading` at +-1 px by default: "the
   precision of points location can not be considered as subpixel"), and
   :func:`claim_verdicts`: the claims of Sec. VI-B.
 """
@@ -31,10 +31,10 @@ import numpy as np
 import pandas as pd
 from scipy import optimize, stats
 
-from ..batch import solve_three_views_batch
-from ..collineations import space_collineation
-from ..simulation import look_at_camera, project
-from .paper_tables import load_paper_table
+from ...batch import solve_three_views_batch
+from ...collineations import space_collineation
+from ...simulation import look_at_camera, project
+from ..paper_tables import load_paper_table
 
 __all__ = ["PAPER_TRUTH", "TRIPLETS", "PORTIONS", "cube_corners", "choose_basis", "six_points",
            "azimuths", "distance_residuals", "views", "simulate", "table_bands", "band_verdicts",
@@ -212,7 +212,7 @@ def simulate(reading, portion="quarter of the area", level=1.0, draws=1000, rng=
 
     Examples
     --------
-    >>> from sixpoint.study.protocol_search import Reading
+    >>> from sixpoint.study.simulated.protocol import Reading
     >>> simulate(Reading(), draws=3)["closest"].shape
     (3, 13, 3)
     """
@@ -233,7 +233,7 @@ def table_bands(reading, portion="quarter of the area", level=1.0, draws=1000, r
 
     Examples
     --------
-    >>> from sixpoint.study.protocol_search import Reading
+    >>> from sixpoint.study.simulated.protocol import Reading
     >>> len(table_bands(Reading(), draws=20))
     39
     """
@@ -286,7 +286,7 @@ def claim_verdicts(reading, portion="quarter of the area", level=1.0, draws=1000
 
     Examples
     --------
-    >>> from sixpoint.study.protocol_search import Reading
+    >>> from sixpoint.study.simulated.protocol import Reading
     >>> claim_verdicts(Reading(), draws=20)["claim"].tolist()[0]
     'globally the results degrade by decreasing the distance between camera positions'
     """
@@ -350,7 +350,7 @@ def error_bands(reading, portion="quarter of the area", level=1.0, draws=1000,
 
     Examples
     --------
-    >>> from sixpoint.study.protocol_search import Reading
+    >>> from sixpoint.study.simulated.protocol import Reading
     >>> error_bands(Reading(), draws=20).columns.tolist()
     ['triplet', 'camera_distance', 'printed_error', 'median', 'low', 'high']
     """

@@ -1,11 +1,11 @@
-"""The explorer's responsiveness: ``python -m sixpoint.study.explorer_benchmark [--browser]``.
+"""The explorer's responsiveness: ``python -m sixpoint.study.explorer.benchmark [--browser]``.
 
-In process: the seconds of one update as the widget makes it -- :func:`sixpoint.study.explorer.explore`
+In process: the seconds of one update as the widget makes it -- :func:`sixpoint.study.explorer.app.explore`
 under a reading (300 Monte Carlo draws), the figure updated in place and its PNG blitted
-(:meth:`~sixpoint.study.explorer.ExplorerFigure.png`) -- beside the same with the PNG from
+(:meth:`~sixpoint.study.explorer.app.ExplorerFigure.png`) -- beside the same with the PNG from
 ``savefig`` and with the figure built afresh.  With ``--browser``: what a user waits for, the
 seconds from a key press on the noise slider to the new figure painted in JupyterLab in
-headless Chromium (:mod:`sixpoint.study.browser`), over ``--moves`` moves in each of
+headless Chromium (:mod:`sixpoint.study.explorer.browser`), over ``--moves`` moves in each of
 ``--rounds`` rounds, for the explorer and two stand-ins for what it replaced
 (:data:`VARIANTS`), alternated; the goal is a median of at most 0.2 s.  Prints the machine's
 processor and core count beside the numbers.
@@ -23,7 +23,7 @@ import time
 
 import numpy as np
 
-from .explorer import ExplorerFigure, explore
+from .app import ExplorerFigure, explore
 
 __all__ = ["update_seconds", "browser_latency", "browser_comparison", "machine", "VARIANTS"]
 
@@ -70,9 +70,9 @@ _STAND_IN = """\
 import io
 import ipywidgets as widgets
 from IPython.display import Image, display
-from sixpoint.study.explorer import ExplorerFigure, explore, summary
-from sixpoint.study.protocol_search import Reading
-from sixpoint.study.rig_fit import load_rigs
+from sixpoint.study.explorer.app import ExplorerFigure, explore, summary
+from sixpoint.study.simulated.protocol import Reading
+from sixpoint.study.simulated.rig_fit import load_rigs
 figure = ExplorerFigure()
 def show(noise):
     result = explore(noise, (1, 2, 3), rig=next(iter(load_rigs())),
@@ -88,7 +88,7 @@ box
 """
 VARIANTS = {
     "explorer: Image and HTML widgets, blitted figure":
-        "from sixpoint.study.explorer import widget\nwidget()",
+        "from sixpoint.study.explorer.app import widget\nwidget()",
     "interactive, Output widget, blitted figure":
         _STAND_IN.format(encode="png = figure.png()"),
     "interactive, Output widget, savefig (the explorer before)":
@@ -102,7 +102,7 @@ def browser_latency(moves=6, notebook=NOTEBOOK) -> np.ndarray:
     its noise slider (right, left, right, ...): an array (moves, 2) of seconds, on the page's
     clock from the key going down to the first frame painted with the new figure decoded and
     the new text shown, and on this process's clock from sending the key to seeing that
-    output (:meth:`sixpoint.study.browser.ExplorerPage.timed_move`).  Needs the ``test``
+    output (:meth:`sixpoint.study.explorer.browser.ExplorerPage.timed_move`).  Needs the ``test``
     extra and Debian's chromium and chromium-driver.
 
     Examples
@@ -180,7 +180,7 @@ def main(argv=None) -> None:
     parser.add_argument("--moves", type=int, default=6)
     parser.add_argument("--rounds", type=int, default=2)
     args = parser.parse_args(argv)
-    from .protocol_search import Reading
+    from ..simulated.protocol import Reading
     print(f"machine: {machine()}")
     print("| update | min (s) | median (s) |\n|---|---|---|")
     shared = {"reading": Reading(views="shared")}

@@ -7,12 +7,12 @@ import numpy as np
 import pandas as pd
 from scipy.stats import binomtest
 
-from .._validation import DegenerateConfigurationError
-from ..batch import solve_three_views_batch
-from ..simulation import project
-from ..two_view import invariants_from_fundamental, seven_point_fundamental
-from .experiments import closest_in_batch, ground_truth, paper_points, verdict
-from .rig import read_rig
+from ..._validation import DegenerateConfigurationError
+from ...batch import solve_three_views_batch
+from ...simulation import project
+from ...two_view import invariants_from_fundamental, seven_point_fundamental
+from ..simulated.experiments import closest_in_batch, ground_truth, paper_points, verdict
+from ..simulated.rig import read_rig
 
 __all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison", "two_view_comparison_under",
            "comparison_verdict", "comparison_table"]
@@ -76,12 +76,12 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
 def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5),
                               draws=300, rng=0, seventh="as_sixth", peer=False):
     """:func:`two_view_comparison` under a noise reading on a labelled rig: the seven points
-    projected by the rig ``rig_label`` (:func:`sixpoint.study.rig_fit.load_rigs`) at the
+    projected by the rig ``rig_label`` (:func:`sixpoint.study.simulated.rig_fit.load_rigs`) at the
     reading's image scale, and perturbed by ``reading``
-    (:class:`sixpoint.study.protocol_search.Reading`), one unit draw scaled by each level or a
+    (:class:`sixpoint.study.simulated.protocol.Reading`), one unit draw scaled by each level or a
     fresh one per level as the reading says.  A reading does not say what happens to a
     seventh point: ``seventh="as_sixth"`` perturbs it as the sixth point
-    (:meth:`~sixpoint.study.noise_readings.NoiseReading.unit`), ``"exact"`` leaves it exact.
+    (:meth:`~sixpoint.study.simulated.noise_readings.NoiseReading.unit`), ``"exact"`` leaves it exact.
     Both routes see the same noise on the six points, whichever ``seventh``.  With ``peer``,
     OpenCV's seven-point solver runs beside this project's as in :func:`two_view_comparison`
     (notebook 07 shows that the two agree; without it, half the time).
@@ -93,15 +93,15 @@ def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5
 
     Examples
     --------
-    >>> from sixpoint.study.protocol_search import Reading
+    >>> from sixpoint.study.simulated.protocol import Reading
     >>> table = two_view_comparison_under("in_view", Reading(views="shared"), levels=(0.0,),
     ...                                   draws=3)
     >>> float(table.loc[0, "two_views_numpy_median_rel_error"]) < 1e-6
     True
     """
-    from .protocol_search import views_at
-    from .rig import nine_view_rig
-    from .rig_fit import rig_parameters, variant_overrides
+    from ..simulated.protocol import views_at
+    from ..simulated.rig import nine_view_rig
+    from ..simulated.rig_fit import rig_parameters, variant_overrides
 
     points7 = np.vstack([paper_points(), EXTRA_POINT])
     cameras = nine_view_rig(rig_parameters(**variant_overrides(rig_label)))

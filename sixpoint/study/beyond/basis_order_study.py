@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..basis_order import best_basis_order
-from ..invariants import space_invariants
-from .experiments import exact_views, monte_carlo, paper_points
-from .real_data import choose_reference_points, table_seven
+from ...basis_order import best_basis_order
+from ...invariants import space_invariants
+from ..simulated.experiments import exact_views, monte_carlo, paper_points
+from ..real.real_data import choose_reference_points, table_seven
 
 __all__ = ["simulated_basis_order", "real_basis_order"]
 
@@ -46,7 +46,7 @@ def real_basis_order(sequence, views, every=20) -> pd.DataFrame:
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> sequence = simulated_sequence(n_points=12, rng=1)
     >>> real_basis_order(sequence, (0, 1, 2), every=5).columns.tolist()
     ['set', 'default_rel_error', 'best_order_rel_error']

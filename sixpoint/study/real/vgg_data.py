@@ -1,8 +1,8 @@
 """The Oxford VGG sequences: fetch them into a data folder, check a folder, write the manifest.
 
-    python -m sixpoint.study.vgg_data fetch [--to DIR] [--url BASE]   # download, unpack, check
-    python -m sixpoint.study.vgg_data verify [DIR]                      # check against the manifest
-    python -m sixpoint.study.vgg_data manifest DIR                      # regenerate the manifest
+    python -m sixpoint.study.real.vgg_data fetch [--to DIR] [--url BASE]   # download, unpack, check
+    python -m sixpoint.study.real.vgg_data verify [DIR]                      # check against the manifest
+    python -m sixpoint.study.real.vgg_data manifest DIR                      # regenerate the manifest
 
 The public archives (:data:`ARCHIVES`, under :data:`BASE_URL`) lay their files out in ``2D/``
 (corners, matches) and ``3D/`` (cameras, points) folders; :func:`fetch` downloads them with pooch,
@@ -22,7 +22,7 @@ import shutil
 import sys
 import tempfile
 
-from .. import vgg
+from ... import vgg
 
 __all__ = ["BASE_URL", "ARCHIVES", "default_folder", "archive_members", "fetch",
            "write_manifest", "main"]
@@ -155,7 +155,7 @@ def write_manifest(folder, out=None) -> str:
     folder = pathlib.Path(folder)
     lines = ["# The Oxford VGG files sixpoint reads (sixpoint.vgg.load_sequence checks each on "
              "first use).",
-             "# Generated from a copy that is known good by: python -m sixpoint.study.vgg_data "
+             "# Generated from a copy that is known good by: python -m sixpoint.study.real.vgg_data "
              "manifest DIR",
              "path,size,sha256"]
     for name, layout in vgg.SEQUENCES.items():
@@ -180,7 +180,7 @@ def main(argv=None) -> int:
     >>> main(["verify", "/nonexistent"])
     2
     """
-    parser = argparse.ArgumentParser(prog="python -m sixpoint.study.vgg_data",
+    parser = argparse.ArgumentParser(prog="python -m sixpoint.study.real.vgg_data",
                                      description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     get = commands.add_parser("fetch", help="download the sequences and check them")

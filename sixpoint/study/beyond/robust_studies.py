@@ -6,13 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .._validation import DegenerateConfigurationError
-from ..invariants import space_invariants
-from ..reconstruction import reconstruct, reprojection_errors
-from ..simulation import random_problem
-from ..solve import solve_three_views
-from ..robust.fit import fit_three_views
-from ..robust.ransac import score
+from ..._validation import DegenerateConfigurationError
+from ...invariants import space_invariants
+from ...reconstruction import reconstruct, reprojection_errors
+from ...simulation import random_problem
+from ...solve import solve_three_views
+from ...robust.fit import fit_three_views
+from ...robust.ransac import score
 
 __all__ = ["robust_fit", "given_inliers", "inlier_rms", "robust_invariants_table", "choose_by_seventh_point", "choose_by_fourth_view",
            "disambiguation_study"]
@@ -27,7 +27,7 @@ def robust_fit(sequence, views, threshold=1.0, rng=0):
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> tracks, fit, given = robust_fit(simulated_sequence(n_points=30), (0, 1, 2), threshold=2.0)
     >>> tracks.shape, bool(fit.rms < 1.0), int((fit.inliers & given).sum()) == int(given.sum())
     ((3, 30, 2), True, True)
@@ -43,7 +43,7 @@ def given_inliers(sequence, views, threshold):
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence
+    >>> from sixpoint.study.real.real_data import simulated_sequence
     >>> int(given_inliers(simulated_sequence(n_points=30), (0, 1, 2), 2.0).sum())
     30
     """
@@ -68,7 +68,7 @@ def inlier_rms(cameras, tracks):
 
 def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=None):
     """For the six-point sets of a Table VII analogue (``table`` from
-    :func:`sixpoint.study.real_data.table_seven`, its reference points in ``reference``), the
+    :func:`sixpoint.study.real.real_data.table_seven`, its reference points in ``reference``), the
     invariants from the robust fit's cameras beside the minimal solution's.
 
     The six points of each set are triangulated with the fitted cameras (inliers or not).
@@ -79,7 +79,7 @@ def robust_invariants_table(sequence, views, table, threshold=1.0, rng=0, fit=No
 
     Examples
     --------
-    >>> from sixpoint.study.real_data import simulated_sequence, table_seven
+    >>> from sixpoint.study.real.real_data import simulated_sequence, table_seven
     >>> sequence = simulated_sequence(n_points=30, noise=0.2)
     >>> table = table_seven(sequence, (0, 1, 2), [0, 1, 2, 3, 4])
     >>> summary, per_set = robust_invariants_table(sequence, (0, 1, 2), table, threshold=2.0)
@@ -136,7 +136,7 @@ def choose_by_seventh_point(solutions, seventh):
 def _resection_residual(points, pixels):
     """Smallest singular value of the 12 x 12 DLT system of six points: zero when a camera
     maps the six points exactly to ``pixels`` (6, 2)."""
-    from ..collineations import normalizing_similarity
+    from ...collineations import normalizing_similarity
     homogeneous = np.c_[pixels, np.ones(6)]
     x = homogeneous @ normalizing_similarity(homogeneous).T
     X = points / np.linalg.norm(points, axis=1, keepdims=True)

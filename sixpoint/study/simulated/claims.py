@@ -2,7 +2,7 @@
 
 Notebooks 03, 04 and 07 judge the paper's claims under independent uniform noise on the first
 guess of the rig.  :func:`claim_verdicts` judges the same claims from one Monte Carlo of the
-paper's whole experiment (:func:`sixpoint.study.protocol_search.simulate`) under any reading on
+paper's whole experiment (:func:`sixpoint.study.simulated.protocol.simulate`) under any reading on
 any rig, so that each verdict can be stated under the reading the evidence supports beside
 independent noise; :func:`claims_table` puts several readings side by side.
 """
@@ -13,10 +13,10 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from ..error_model import invariant_jacobian
+from ...error_model import invariant_jacobian
 from .experiments import NOISE_LEVELS, TABLE_I_TRIPLETS, ground_truth
 from .noise_readings import TABLE_NOISE_TRIPLETS, noise_covariance
-from .protocol_search import Reading, simulate, views_at
+from .protocol import Reading, simulate, views_at
 
 __all__ = ["CLAIMS", "claim_verdicts", "claims_table"]
 
@@ -48,7 +48,7 @@ def claim_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=None) -
 
     Examples
     --------
-    >>> from sixpoint.study.experiments import exact_views
+    >>> from sixpoint.study.simulated.experiments import exact_views
     >>> table = claim_verdicts(exact_views(), Reading(), draws=20)
     >>> table["claim"].tolist() == list(CLAIMS)
     True
@@ -99,7 +99,7 @@ def claim_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=None) -
 
 def _first_order(views, reading, sample, level=0.5):
     """Predicted against Monte Carlo robust sd at +-0.5 px on Tables III-V's triplets, the
-    Monte Carlo from ``sample`` (:func:`sixpoint.study.protocol_search.simulate`)."""
+    Monte Carlo from ``sample`` (:func:`sixpoint.study.simulated.protocol.simulate`)."""
     covariance = noise_covariance(reading.noise())
     at = NOISE_LEVELS.index(level)
     ratios = []
@@ -123,7 +123,7 @@ def claims_table(readings: dict, draws=1000, rng=3) -> pd.DataFrame:
 
     Examples
     --------
-    >>> from sixpoint.study.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig_fit import load_rigs
     >>> rigs = load_rigs()
     >>> t = claims_table({"plain": (rigs["in_view"], "in_view", Reading())}, draws=10)
     >>> t.columns.tolist()

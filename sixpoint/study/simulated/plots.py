@@ -1,4 +1,4 @@
-"""Figures of the simulation study (matplotlib; the backend is the caller's: inline in the
+"""Figures of the simulation study of Sec. VI-A: the rig, Tables I-V and their readings (matplotlib; the backend is the caller's: inline in the
 notebooks, ``MPLBACKEND=Agg`` under ``make``)."""
 
 from __future__ import annotations
@@ -8,23 +8,11 @@ import numpy as np
 
 from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
+from ..report import significant
 
-__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance",
-           "plot_search", "plot_entry_bands", "plot_profiles", "plot_table_six",
-           "plot_table_seven"]
+__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles"]
 
 NAMES = ("alpha", "beta", "gamma")
-
-
-def _significant(values, digits=2):
-    """``values`` rounded to ``digits`` significant digits: Monte Carlo bands are drawn to the
-    digits the computation determines, so that a realisation classified differently by another
-    numeric back-end does not move a pixel."""
-    values = np.asarray(values, float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        scale = 10.0 ** (np.floor(np.log10(np.abs(values))) - digits + 1)
-        return np.where(np.isfinite(scale) & (scale > 0), np.round(values / scale) * scale,
-                        values)
 
 
 def plot_rig(parameters=None):
@@ -59,7 +47,7 @@ def plot_noise_sweep(ours: dict, paper: dict, monte_carlo: dict):
 
     Examples
     --------
-    >>> from sixpoint.study.experiments import noise_table, monte_carlo_table
+    >>> from sixpoint.study.simulated.experiments import noise_table, monte_carlo_table
     >>> from sixpoint.study.paper_tables import load_paper_table
     >>> ours = {"1,2,3": noise_table((1, 2, 3), levels=(0.5, 1.5))}
     >>> mc = {"1,2,3": monte_carlo_table((1, 2, 3), levels=(0.5, 1.5), draws=10)}
@@ -129,89 +117,23 @@ def plot_distance(study):
     return figure
 
 
-def plot_reconstruction(study, title=""):
-    """Fig. 3 style: rectified projective reconstruction (stars) against the given 3-D points
-    (dots), in two orthogonal projections."""
-    figure, axes = plt.subplots(1, 2, figsize=(10, 4.5))
-    for ax, (a, b) in zip(axes, ((0, 2), (0, 1))):
-        ax.plot(study["given"][:, a], study["given"][:, b], ".", color="0.5", label="given 3-D points")
-        ax.plot(study["rectified"][:, a], study["rectified"][:, b], "*", ms=4, color="tab:red",
-                label="ours, rectified from three views")
-        ax.set_xlabel("xyz"[a]), ax.set_ylabel("xyz"[b]), ax.set_aspect("equal", "datalim")
-    axes[0].legend(fontsize=8)
-    figure.suptitle(title)
-    return figure
-
-
-def plot_model_check(checks: dict):
-    """Histograms of |relation (3) residual| for true and random six-point sets."""
-    figure, ax = plt.subplots(figsize=(6, 3.5))
-    bins = np.logspace(-7, 0, 50)
-    for label, table in checks.items():
-        for kind, style in (("true", "-"), ("random", "--")):
-            values = table.loc[table["kind"] == kind, "residual"]
-            ax.hist(values, bins=bins, histtype="step", ls=style, density=True,
-                    label=f"{label}: {kind} sets")
-    ax.set_xscale("log")
-    ax.set_xlabel("|normalised residual of relation (3)|")
-    ax.legend(fontsize=7)
-    return figure
-
-
-def plot_epipolar_lines(points_i, points_j, F, size, count=12):
-    """Epipolar lines in view j of ``count`` points of view i (F with x_j^T F x_i = 0)."""
-    figure, ax = plt.subplots(figsize=(5, 4))
-    pick = np.linspace(0, len(points_i) - 1, count).astype(int)
-    lines = np.c_[points_i[pick], np.ones(count)] @ F.T
-    xs = np.array([0.0, size[0]])
-    for (a, b, c), p in zip(lines, points_j[pick]):
-        ax.plot(xs, -(a * xs + c) / b, lw=0.7)
-        ax.plot(*p, "k.")
-    ax.set_xlim(0, size[0]), ax.set_ylim(size[1], 0)
-    ax.set_title("epipolar lines from six-point cameras, and the matching corners")
-    return figure
-
-
-def plot_residuals(residuals: dict):
-    """Histograms of reprojection residuals (px) after bundle adjustment."""
-    figure, ax = plt.subplots(figsize=(5.5, 3.5))
-    for label, values in residuals.items():
-        ax.hist(values, bins=np.linspace(0, 2, 41), histtype="step", density=True, label=label)
-    ax.set_xlabel("reprojection error after bundle adjustment (px)")
-    ax.legend(fontsize=7)
-    return figure
-
-
-def plot_two_view(comparison):
-    """Median relative error of the invariants against noise: three views vs two views."""
-    figure, ax = plt.subplots(figsize=(5, 3.5))
-    for column, label, style in (("three_views", "three views, six points", "o-"),
-                                 ("two_views_numpy", "two views, seven points (numpy)", "s--"),
-                                 ("two_views_opencv", "two views, seven points (OpenCV)", "x:")):
-        ax.plot(comparison["noise"], comparison[f"{column}_median_rel_error"], style, label=label)
-    ax.set_xlabel("uniform noise +-k (px)")
-    ax.set_ylabel("median relative error")
-    ax.legend(fontsize=7)
-    return figure
-
-
 def plot_search(table, alpha=0.05):
     """The crossed search at a glance: for each level of each factor (and each rig), the share
     of readings the selection fingerprints do not reject at ``alpha``, and the largest
     selection p.
 
-    ``table``: :func:`sixpoint.study.protocol_search.search`.
+    ``table``: :func:`sixpoint.study.simulated.protocol.search`.
 
     Examples
     --------
     >>> import pandas as pd
-    >>> from sixpoint.study.protocol_search import FACTORS
+    >>> from sixpoint.study.simulated.protocol import FACTORS
     >>> t = pd.DataFrame({"rig": ["r", "s"], **{f: [v[0], v[-1]] for f, v in FACTORS.items()},
     ...                   "p_selection": [0.2, 0.01]})
     >>> len(plot_search(t).axes)
     8
     """
-    from .protocol_search import FACTORS
+    from .protocol import FACTORS
 
     factors = ["rig", *FACTORS]
     figure, axes = plt.subplots(2, 4, figsize=(13, 5.5))
@@ -239,7 +161,7 @@ def plot_entry_bands(bands: dict):
     """log |computed - truth| against the noise level for Tables III-V: the printed values as
     points over each reading's central 95 % Monte Carlo band.
 
-    ``bands`` maps a label to :func:`sixpoint.study.protocol_search.entry_bands`.
+    ``bands`` maps a label to :func:`sixpoint.study.simulated.protocol.entry_bands`.
 
     Examples
     --------
@@ -258,7 +180,7 @@ def plot_entry_bands(bands: dict):
             for (label, frame), colour in zip(bands.items(), colours):
                 rows = frame[(frame["table"] == table) & (frame["invariant"] == name)]
                 k = rows["row"].str.replace("+-", "", regex=False).astype(float)
-                ax.fill_between(k, _significant(rows["abs_low"]), _significant(rows["abs_high"]),
+                ax.fill_between(k, significant(rows["abs_low"]), significant(rows["abs_high"]),
                                 color=colour, alpha=0.25, label=label)
                 printed = rows["printed_abs"]
             ax.plot(k, printed, "ko", markersize=4, label="printed")
@@ -279,7 +201,7 @@ def plot_profiles(profiles, best=None):
     parameter held at each value and the others re-fitted; ``best`` (a row of the fit) marks
     the optimum.
 
-    ``profiles``: :func:`sixpoint.study.rig_centres.profiles`.
+    ``profiles``: :func:`sixpoint.study.simulated.rig_centres.profiles`.
 
     Examples
     --------
@@ -305,75 +227,5 @@ def plot_profiles(profiles, best=None):
     for ax in axes.ravel()[len(names):]:
         ax.remove()
     figure.suptitle("Profiles of the rig fit (cost with one parameter held)", fontsize=10)
-    figure.tight_layout()
-    return figure
-
-
-def plot_table_six(bands: dict):
-    """Table VI's error against camera distance: the printed rows as points over each
-    reading's Monte Carlo median and central 95 % band.
-
-    ``bands`` maps a label to :func:`sixpoint.study.table_six.error_bands`.
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> b = pd.DataFrame({"triplet": ["a", "b"], "camera_distance": [2.0, 12.0],
-    ...                   "printed_error": [0.5, 0.05], "median": [1.0, 0.5], "low": [0.1, 0.05],
-    ...                   "high": [5.0, 2.0]})
-    >>> plot_table_six({"r": b}).axes[0].get_xlabel()
-    'camera distance (about degrees)'
-    """
-    figure, ax = plt.subplots(figsize=(7, 4.2))
-    colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
-    for k, ((label, frame), colour) in enumerate(zip(bands.items(), colours)):
-        x = frame["camera_distance"] + 0.12 * (k - (len(bands) - 1) / 2)
-        median, low, high = (_significant(frame[c]) for c in ("median", "low", "high"))
-        ax.errorbar(x, median, yerr=[median - low, high - median],
-                    fmt="s", color=colour, markersize=4, capsize=2, alpha=0.8, label=label)
-    first = next(iter(bands.values()))
-    ax.plot(first["camera_distance"], first["printed_error"], "ko", markersize=6,
-            label="printed")
-    ax.set_yscale("log")
-    ax.set_xlabel("camera distance (about degrees)")
-    ax.set_ylabel("|computed - truth| (alpha, beta, gamma)")
-    ax.set_title("Table VI: printed errors and each reading's median and 95 % band", fontsize=9)
-    ax.legend(fontsize=7)
-    figure.tight_layout()
-    return figure
-
-
-def plot_table_seven(tables: dict, paper):
-    """Known against computed invariants for every set of six points: each labelled Table VII
-    analogue (``tables``: :func:`sixpoint.study.real_data.table_seven`) and the paper's seven
-    sets (``paper``: its printed Table VII), on a symmetric-log scale.
-
-    Examples
-    --------
-    >>> from sixpoint.study.paper_tables import load_paper_table
-    >>> import pandas as pd
-    >>> t = pd.DataFrame({"alpha": [0.5], "beta": [1.0], "gamma": [2.0], "computed_alpha": [0.6],
-    ...                   "computed_beta": [1.1], "computed_gamma": [1.9]})
-    >>> len(plot_table_seven({"t": t}, load_paper_table(7)).axes)
-    3
-    """
-    figure, axes = plt.subplots(1, 3, figsize=(12, 4))
-    for ax, name in zip(axes, NAMES):
-        for label, table in tables.items():
-            ax.plot(table[name], table[f"computed_{name}"], ".", markersize=3, alpha=0.5,
-                    label=label)
-        ax.plot(paper[f"known_{name}"], paper[f"computed_{name}"], "ko", markersize=5,
-                label="paper (wooden house)")
-        low = min(ax.get_xlim()[0], ax.get_ylim()[0])
-        high = max(ax.get_xlim()[1], ax.get_ylim()[1])
-        ax.plot([low, high], [low, high], "k-", lw=0.6)
-        ax.set_xscale("symlog", linthresh=1.0)
-        ax.set_yscale("symlog", linthresh=1.0)
-        ax.set_xlabel(f"known {name}", fontsize=8)
-        ax.set_ylabel(f"computed {name}", fontsize=8)
-        ax.tick_params(labelsize=7)
-    axes[0].legend(fontsize=6, markerscale=2)
-    figure.suptitle("Table VII: known against computed invariants, every set of six points",
-                    fontsize=10)
     figure.tight_layout()
     return figure

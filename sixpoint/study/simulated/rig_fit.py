@@ -20,28 +20,20 @@ import pathlib
 import numpy as np
 import pandas as pd
 
-from ..batch import solve_three_views_batch
-from .experiments import ground_truth, paper_points
-from .paper_tables import load_paper_table
-from .rig import DATA_DIR, load_rig_parameters, nine_view_rig
-from ..simulation import project
+from ...batch import solve_three_views_batch
+from ..paper_tables import DATA_DIR, UNIQUE, ground_truth, paper_points, printed_spurious
+from .rig import load_rig_parameters, nine_view_rig
+from ...simulation import project
 
-__all__ = ["UNIQUE", "SPURIOUS_TRIPLETS", "VARIANTS_FILE", "object_in_view_radius",
+__all__ = ["VARIANTS_FILE", "object_in_view_radius",
            "rig_parameters", "rig_views",
            "fingerprints", "scan", "sensitivity", "variant_parameters", "write_variants",
            "load_rigs", "variant_overrides"]
 
-#: Triplets whose uniqueness the printed tables state: True where every printed value carries
-#: an asterisk (Tables I, II; Table IV's {4,5,6} up to +-3.5 px), False where none does.
-UNIQUE = {(4, 5, 6): True, (5, 7, 9): True, (4, 5, 7): True, (1, 2, 3): False,
-          (1, 4, 8): False, (2, 5, 8): False, (1, 5, 9): False, (4, 6, 7): False,
-          (5, 6, 7): False, (7, 8, 9): False}
-#: Triplets whose spurious roots Table II prints.
-SPURIOUS_TRIPLETS = ((4, 6, 7), (5, 6, 7))
 _OBJECT_CM = 50.0
 #: The rigs beside the first guess (``data/rig/parameters.json``), as overrides of it; generated
 #: by :func:`write_variants` from :func:`scan` and the committed fit of
-#: :mod:`sixpoint.study.rig_centres` (checked by the tests).
+#: :mod:`sixpoint.study.simulated.rig_centres` (checked by the tests).
 VARIANTS_FILE = DATA_DIR / "rig" / "variants.json"
 _FITTED_KEYS = ("focal_px", "radius_cm", "elevation_deg", "first_azimuth_deg", "direction")
 
@@ -60,8 +52,8 @@ def object_in_view_radius(focal_px: float, image_px: int = 512) -> float:
 def rig_parameters(**overrides) -> dict:
     """The committed rig's parameters with ``overrides`` (any key of
     ``data/rig/parameters.json``, and ``direction`` -1 to run the arc backwards), the direction
-    folded into the azimuth steps: what :func:`sixpoint.study.rig.nine_view_rig` and
-    :func:`sixpoint.study.rig.rig_centres` take.
+    folded into the azimuth steps: what :func:`sixpoint.study.simulated.rig.nine_view_rig` and
+    :func:`sixpoint.study.simulated.rig.rig_centres` take.
 
     Examples
     --------
@@ -87,17 +79,6 @@ def rig_views(**overrides) -> np.ndarray:
     return project(nine_view_rig(rig_parameters(**overrides)), paper_points())
 
 
-def _printed_spurious():
-    table = load_paper_table(2)
-    truth = ground_truth()
-    roots = {}
-    for t in SPURIOUS_TRIPLETS:
-        rows = table[table["triplet"] == ",".join(map(str, t))][["alpha", "beta", "gamma"]]
-        values = rows.astype(float).to_numpy()
-        roots[t] = values[np.argsort(np.linalg.norm(values - truth, axis=1))[1:]]  # not the true
-    return roots
-
-
 def fingerprints(views_batch) -> pd.DataFrame:
     """Score rigs given as their exact views (R, 9, 6, 2): ``unique_mismatches`` (of the ten
     triplets in :data:`UNIQUE`), ``spurious_error`` (median relative distance of Table II's four
@@ -120,7 +101,7 @@ def fingerprints(views_batch) -> pd.DataFrame:
     expected = np.array([UNIQUE[t] for t in triplets])
     mismatches = np.sum((counts == 1) != expected, axis=1)
     errors = []
-    for t, printed in _printed_spurious().items():
+    for t, printed in printed_spurious().items():
         roots = invariants[:, triplets.index(t)]                              # (R, 3, 3)
         true_root = np.nanargmin(np.where(np.isnan(roots[..., 0]), np.inf,
                                           np.linalg.norm(roots - truth, axis=-1)), axis=1)
@@ -199,7 +180,7 @@ def sensitivity(best: dict, azimuth_step=5.0, focal_factor=1.15, elevation_step=
 def variant_parameters() -> dict:
     """The rigs beside the first guess: ``in_view`` (the guess moved back until a 50 cm object
     fits in the image), ``scan_best`` (the best of :func:`scan`) and ``centres_fit`` (the camera
-    centres fitted to Table II and the uniqueness facts, :mod:`sixpoint.study.rig_centres`), as
+    centres fitted to Table II and the uniqueness facts, :mod:`sixpoint.study.simulated.rig_centres`), as
     labelled overrides.
 
     Examples
@@ -215,13 +196,13 @@ def variant_parameters() -> dict:
         "in_view": {"description": "the first guess at the smallest distance at which a 50 cm "
                     "object fits in the 512 px image",
                     "radius_cm": round(object_in_view_radius(guess["focal_px"]), 1)},
-        "scan_best": {"description": "the rig of sixpoint.study.rig_fit.scan's grid that best "
+        "scan_best": {"description": "the rig of sixpoint.study.simulated.rig_fit.scan's grid that best "
                       "reproduces the asterisks and Table II's spurious roots (noise-free)",
                       **{k: (int(best[k]) if k == "direction" else float(best[k]))
                          for k in _FITTED_KEYS}},
         "centres_fit": {"description": "the camera centres fitted by least squares to Table II's "
                         "spurious roots and the uniqueness facts, within the text's constraints "
-                        "(sixpoint.study.rig_centres; a 50 cm object fills the image)",
+                        "(sixpoint.study.simulated.rig_centres; a 50 cm object fills the image)",
                         **rig_overrides(load_fit().iloc[0])},
     }
 

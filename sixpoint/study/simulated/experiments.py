@@ -18,49 +18,22 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from .._validation import DegenerateConfigurationError
-from ..invariants import space_invariants
-from .rig import DATA_DIR, load_rig_parameters, read_rig, rig_centres
-from ..simulation import project
-from ..batch import solve_three_views_batch
-from ..solve import closest_solution as _closest
-from ..solve import solve_three_views
-from ..routes import DEFAULT_METHOD
+from ..closest import closest_in_batch, closest_solution, solve_closest
+from ..paper_tables import (NOISE_LEVELS, SIX_POINTS_FILE, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
+                           ground_truth, paper_points)
+from .rig import load_rig_parameters, read_rig, rig_centres
+from ...simulation import project
+from ...batch import solve_three_views_batch
+from ...solve import solve_three_views
+from ...routes import DEFAULT_METHOD
 
 __all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
            "solve_closest", "closest_in_batch", "table_one", "table_two", "noise_table", "monte_carlo",
            "monte_carlo_table", "triplet_spread_deg", "distance_study", "noise_table_verdicts"]
 
-#: The six points of Sec. VI-A.1 (cm), as printed.
-SIX_POINTS_FILE = DATA_DIR / "six_points.csv"
-TABLE_I_TRIPLETS = ((1, 2, 3), (4, 5, 6), (1, 3, 5), (5, 7, 9), (1, 4, 8), (2, 5, 8), (1, 5, 9))
-TABLE_II_TRIPLETS = ((4, 6, 7), (4, 5, 6), (5, 6, 7), (4, 5, 7))
-NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
 #: Seed of the one-draw protocol (the stand-in for the paper's unknown draw) used by the notebooks.
 PAPER_SEED = 1995
-
-
-def paper_points() -> np.ndarray:
-    """The six points (6, 3) of Sec. VI-A.1, in cm, from ``data/six_points.csv``.
-
-    Examples
-    --------
-    >>> paper_points()[5].tolist()
-    [0.0, 12.0, 12.0]
-    """
-    return np.loadtxt(SIX_POINTS_FILE, delimiter=",", comments="#", skiprows=2)
-
-
-def ground_truth() -> np.ndarray:
-    """``(alpha, beta, gamma)`` of the paper's six points (3,).
-
-    Examples
-    --------
-    >>> np.round(ground_truth(), 6).tolist()
-    [0.526421, 1.880619, 0.745763]
-    """
-    return np.array(space_invariants(paper_points()))
 
 
 def exact_views(cameras=None) -> np.ndarray:
@@ -84,38 +57,6 @@ def paper_noise(rng=PAPER_SEED, shape=(9, 6, 2)) -> np.ndarray:
     ((9, 6, 2), True)
     """
     return np.random.default_rng(rng).uniform(-1.0, 1.0, shape)
-
-
-def closest_solution(solutions, truth):
-    """``(invariants, n_real)`` of the real solution closest to ``truth``; NaNs if none.
-
-    Examples
-    --------
-    >>> from sixpoint import solve_three_views
-    >>> views = exact_views()[:3]
-    >>> invariants, count = closest_solution(solve_three_views(views), ground_truth())
-    >>> np.round(invariants, 6).tolist(), count
-    ([0.526421, 1.880619, 0.745763], 3)
-    """
-    if not solutions:
-        return np.full(3, np.nan), 0
-    best = _closest(solutions, truth)
-    return best.invariants, len(solutions)
-
-
-def solve_closest(views, truth, method=DEFAULT_METHOD):
-    """:func:`closest_solution` of :func:`solve_three_views`; degenerate draws give NaNs, 0.
-
-    Examples
-    --------
-    >>> invariants, count = solve_closest(exact_views()[:3], ground_truth())
-    >>> np.round(invariants, 6).tolist(), count
-    ([0.526421, 1.880619, 0.745763], 3)
-    """
-    try:
-        return closest_solution(solve_three_views(views, method=method), truth)
-    except DegenerateConfigurationError:
-        return np.full(3, np.nan), 0
 
 
 def _paper_protocol_views(noise, draw=None, views=None) -> np.ndarray:
@@ -201,22 +142,6 @@ def noise_table(triplet, levels=NOISE_LEVELS, draw=None, views=None) -> pd.DataF
                         "gamma": inv[2], "d3": inv[2] - truth[2],
                         "unique": n == 1, "n_real": n})
     return pd.DataFrame.from_records(records)
-
-
-def closest_in_batch(result, truth):
-    """Closest real invariants (N, 3) and counts (N,) from a :class:`BatchSolutions`.
-
-    ``truth`` is one reference (3,) for every problem or one per problem (N, 3).
-
-    Examples
-    --------
-    >>> from sixpoint import solve_three_views_batch
-    >>> result = solve_three_views_batch(exact_views()[None, :3])
-    >>> invariants, counts = closest_in_batch(result, ground_truth())
-    >>> np.round(invariants, 6).tolist(), counts.tolist()
-    ([[0.526421, 1.880619, 0.745763]], [3])
-    """
-    return result.closest(truth), result.counts
 
 
 def monte_carlo(views, truth, noise, draws, rng, method=DEFAULT_METHOD):

@@ -12,10 +12,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .experiments import closest_in_batch, solve_closest
-from ..batch import solve_three_views_batch
-from ..invariants import space_invariants
-from ..simulation import intrinsics, look_at_camera, project
+from ..closest import closest_in_batch, solve_closest
+from ...batch import solve_three_views_batch
+from ...invariants import space_invariants
+from ...simulation import intrinsics, look_at_camera, project
 
 __all__ = ["CUBE_CORNERS", "TABLE_VI_TRIPLETS", "sequence_cameras", "sequence_views",
            "table_six"]

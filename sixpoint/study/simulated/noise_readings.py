@@ -6,7 +6,7 @@ distribution", "a uniform noise of +-1.5 pixels", "All images points are perturb
 +-k as half-width or width, the nine images' perturbations independent or shared, rounding, the
 points perturbed, a fresh draw per level or one scaled draw).  :data:`READINGS` names thirteen
 of them, each one factor away from independent uniform noise (the explorer offers them);
-:mod:`sixpoint.study.protocol_search` crosses every factor and tests the printed tables against
+:mod:`sixpoint.study.simulated.protocol` crosses every factor and tests the printed tables against
 each reading, building the paper's whole experiment from a reading with the problems made here;
 :func:`noise_covariance` is a reading's covariance for the first-order error model.
 """

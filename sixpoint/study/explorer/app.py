@@ -1,7 +1,7 @@
 """The function behind the interactive explorer notebook (ipywidgets call it; tests too).
 
 :func:`explore` solves one configuration of the nine-view study under a noise protocol (a
-reading of :mod:`sixpoint.study.protocol_search`, given by its factors, or the one-draw
+reading of :mod:`sixpoint.study.simulated.protocol`, given by its factors, or the one-draw
 protocol) and reports the solutions of one noisy draw, the first-order sd, a Monte Carlo of
 the closest solution and, where Tables III-V print an entry for the triplet and level, the
 printed value beside the Monte Carlo's 95 % band.  :class:`ExplorerFigure` draws it: built
@@ -18,10 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..batch import solve_three_views_batch
-from ..error_model import first_order_sd
-from ..solve import solve_three_views
-from .experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
+from ...batch import solve_three_views_batch
+from ...error_model import first_order_sd
+from ...solve import solve_three_views
+from ..simulated.experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
 
 __all__ = ["Exploration", "explore", "printed_entry", "ExplorerFigure", "summary", "widget",
            "OFFSET_MAGNIFICATION"]
@@ -61,8 +61,8 @@ def printed_entry(triplet, noise):
     >>> printed_entry((1, 5, 9), 1.5) is None
     True
     """
-    from .noise_readings import TABLE_NOISE_TRIPLETS
-    from .paper_tables import load_paper_table
+    from ..simulated.noise_readings import TABLE_NOISE_TRIPLETS
+    from ..paper_tables import load_paper_table
 
     triplet = tuple(triplet)
     if triplet not in TABLE_NOISE_TRIPLETS or float(noise) not in NOISE_LEVELS:
@@ -86,14 +86,14 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     protocol : str
         Used when ``reading`` is None: ``"one_draw"`` (one uniform draw scaled by k, seed 1995,
         the stand-in for the paper's unknown draw), ``"monte-carlo"`` (``draws`` independent
-        uniform draws), or a named reading of :data:`sixpoint.study.noise_readings.READINGS`.
-    reading : sixpoint.study.protocol_search.Reading, optional
+        uniform draws), or a named reading of :data:`sixpoint.study.simulated.noise_readings.READINGS`.
+    reading : sixpoint.study.simulated.protocol.Reading, optional
         A reading given by its factors, at its image scale (``fill``) on the rig: one
         realisation shown, ``draws`` in the Monte Carlo.
     radius_cm, focal_px : float, optional
         Override the rig's distance and focal length.
     rig : str
-        A labelled rig of ``data/rig/`` (:func:`sixpoint.study.rig_fit.load_rigs`).
+        A labelled rig of ``data/rig/`` (:func:`sixpoint.study.simulated.rig_fit.load_rigs`).
     plot : bool
         Also return a figure (:class:`ExplorerFigure`'s matplotlib figure).
 
@@ -114,9 +114,9 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     >>> explore(noise=1.5, protocol="shared_scaled", draws=20, plot=False).monte_carlo.shape
     (20, 4)
     """
-    from .noise_readings import READINGS
-    from .rig import rig_centres
-    from .rig_fit import rig_parameters, rig_views, variant_overrides
+    from ..simulated.noise_readings import READINGS
+    from ..simulated.rig import rig_centres
+    from ..simulated.rig_fit import rig_parameters, rig_views, variant_overrides
 
     if reading is None and protocol not in ("one_draw", "monte-carlo", *READINGS):
         raise ValueError(f"`protocol` must be 'one_draw', 'monte-carlo' or a noise reading "
@@ -129,7 +129,7 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     parameters = rig_parameters(**overrides)
     views = rig_views(**overrides)
     if reading is not None:
-        from .protocol_search import scaled_views
+        from ..simulated.protocol import scaled_views
         views = scaled_views(views, reading.fill, parameters["radius_cm"],
                              parameters["focal_px"])
     index = [v - 1 for v in triplet]
@@ -161,8 +161,8 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
 
 
 def _reading_sd(views, truth, noise, reading):
-    from ..error_model import invariant_jacobian
-    from .noise_readings import noise_covariance
+    from ...error_model import invariant_jacobian
+    from ..simulated.noise_readings import noise_covariance
     J = invariant_jacobian(views, truth)
     return np.sqrt(np.diag(J @ noise_covariance(reading) @ J.T)) * noise
 
@@ -345,7 +345,7 @@ def summary(result: Exploration) -> str:
 def widget():
     """The explorer's controls (ipywidgets) around :func:`explore`: the noise level on the paper's
     levels, the triplet, the labelled rig, and each factor of the noise protocol
-    (:data:`sixpoint.study.protocol_search.FACTORS`: distribution, +-k as half-width or width,
+    (:data:`sixpoint.study.simulated.protocol.FACTORS`: distribution, +-k as half-width or width,
     coupling across the nine views, rounding, points perturbed, image scale; the coupling
     across levels does not show at one level).  Each change of a control updates, in place,
     the figure (an ``Image`` widget holding :meth:`ExplorerFigure.png`, sent as binary) and
@@ -376,8 +376,8 @@ def widget():
 
     import ipywidgets as widgets
 
-    from .protocol_search import FACTORS, Reading
-    from .rig_fit import load_rigs
+    from ..simulated.protocol import FACTORS, Reading
+    from ..simulated.rig_fit import load_rigs
 
     factors = ("distribution", "width", "views", "rounding", "points", "fill")
     controls = [widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0, description="noise"),

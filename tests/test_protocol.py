@@ -5,9 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sixpoint.study import protocol_search as ps
-from sixpoint.study.experiments import exact_views
-from sixpoint.study.rig_fit import load_rigs
+from sixpoint.study.simulated import protocol as ps
+from sixpoint.study.simulated.experiments import exact_views
+from sixpoint.study.simulated.rig_fit import load_rigs
 
 
 def test_every_factor_is_crossed():
@@ -40,7 +40,7 @@ def test_paper_fingerprints_are_those_of_the_printed_tables():
     assert 10 ** f["spread_I"] == pytest.approx(np.exp(np.mean(np.log(printed.astype(float)))),
                                                 rel=0.05)
     assert f["linearity_V"] > f["linearity_III_IV"]          # Table V is the least linear
-    tables = ps._printed_tables()
+    tables = ps.fingerprints._printed_tables()
     assert tables["two_counts"].tolist() == [3, 1, 3, 1]
     assert tables["noise_unique"].sum(axis=1).tolist() == [0, 4, 0]
 
@@ -68,7 +68,7 @@ def test_combined_p_is_calibrated():
     for _ in range(400):
         sample = rng.normal(size=(199, 3))
         observed = rng.normal(size=3)
-        own = np.column_stack([ps._own_two_sided(sample[:, j]) for j in range(3)])
+        own = np.column_stack([ps.pvalues._own_two_sided(sample[:, j]) for j in range(3)])
         combined.append(ps.combined_p(own, [ps.two_sided_p(sample[:, j], observed[j])
                                             for j in range(3)]))
     combined = np.array(combined)
@@ -82,7 +82,7 @@ def test_noiseless_reading_is_rejected():
     """Too quiet is incompatible: realisations a hundred thousand times quieter than the paper
     put every continuous fingerprint far below the printed one, and the two-sided tests reject
     what the one-sided ones (at least as good as the paper) would accept."""
-    from sixpoint.study.experiments import ground_truth
+    from sixpoint.study.simulated.experiments import ground_truth
     sample = ps.simulate(exact_views(), ps.Reading(levels="scaled"), draws=50)
     rng = np.random.default_rng(5)
     for key in ("one", "two", "noise"):

@@ -1,0 +1,7 @@
+"""``python -m sixpoint.study.simulated.protocol``: the crossed search (:func:`.search.main`)."""
+
+import sys
+
+from .search import main
+
+sys.exit(main())

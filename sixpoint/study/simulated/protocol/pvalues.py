@@ -1,0 +1,127 @@
+"""The two-sided Monte Carlo tests of a reading: each fingerprint's p = (r + 1) / (n + 1), both
+tails (a reading too quiet is as incompatible as one too noisy), and a set's p-values combined
+by their smallest, calibrated by the same Monte Carlo (:func:`combined_p`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .fingerprints import (FINGERPRINTS, SELECTION, VALIDATION, _asterisk_mask, _printed_tables,
+                           _statistics, paper_fingerprints)
+
+__all__ = ["two_sided_p", "combined_p", "judge_reading"]
+
+def two_sided_p(sample, observed) -> float:
+    """Monte Carlo two-sided p-value: ``min(1, 2 min(P(X <= x), P(X >= x)))`` with each tail
+    counted as (r + 1) / (n + 1).  A realisation whose value is NaN (no real solution where the
+    fingerprint needs one, unlike the paper) stays in n but is never counted as extreme.
+
+    Examples
+    --------
+    >>> two_sided_p(np.arange(99.0), 98.0)        # the largest of 100: 2 * 2 / 100
+    0.04
+    >>> two_sided_p(np.arange(99.0), 49.0)
+    1.0
+    >>> two_sided_p(np.full(99, np.nan), 0.0)     # no realisation like the paper
+    0.02
+    """
+    sample = np.asarray(sample, float)
+    n = len(sample)
+    low = (np.sum(sample <= observed) + 1) / (n + 1)
+    high = (np.sum(sample >= observed) + 1) / (n + 1)
+    return float(min(1.0, 2 * min(low, high)))
+
+
+def _own_two_sided(sample):
+    """Each realisation's two-sided p against the others (n,) by the same rule; NaN where its
+    own value is NaN."""
+    sample = np.asarray(sample, float)
+    n = len(sample)
+    finite = ~np.isnan(sample)
+    values = np.sort(sample[finite])
+    p = np.full(sample.shape, np.nan)
+    x = sample[finite]
+    low = np.searchsorted(values, x, side="right") / n                  # itself counts as +1
+    high = (len(values) - np.searchsorted(values, x, side="left")) / n
+    p[finite] = np.minimum(1.0, 2 * np.minimum(low, high))
+    return p
+
+
+def _pattern_loglik(sample, observed):
+    """Log-likelihood of each realisation's pattern (n, J) of categorical entries and of the
+    observed pattern (J,), under the realisations' own frequencies (add-half smoothing)."""
+    sample, observed = np.asarray(sample), np.asarray(observed)
+    n, J = sample.shape
+    categories = np.unique(np.concatenate([sample.ravel(), observed]))
+    frequency = np.stack([(np.sum(sample == c, axis=0) + 0.5) / (n + 0.5 * len(categories))
+                          for c in categories])                          # (C, J)
+    log_frequency = np.log(frequency)
+    own = log_frequency[np.searchsorted(categories, sample), np.arange(J)].sum(axis=1)
+    paper = log_frequency[np.searchsorted(categories, observed), np.arange(J)].sum()
+    return own, float(paper)
+
+
+def _pattern_p(own, observed):
+    """p = (#{realisations at most as likely as the paper} + 1) / (n + 1), and each
+    realisation's own p against the others."""
+    n = len(own)
+    p = (np.sum(own <= observed) + 1) / (n + 1)
+    ranks = np.searchsorted(np.sort(own), own, side="right") / n
+    return float(p), ranks
+
+
+def combined_p(own_p, observed_p) -> float:
+    """The smallest of a set's p-values, calibrated by the Monte Carlo: the share (r + 1) / (n + 1)
+    of realisations whose own smallest p (``own_p`` (n, F), each against the others) is at
+    most the paper's (``observed_p`` (F,)); a realisation with a NaN p is never counted.
+
+    Examples
+    --------
+    >>> own = np.array([[0.5, 0.9], [0.02, 0.6], [0.8, 0.04], [0.3, np.nan]])
+    >>> combined_p(own, [0.04, 0.7])          # realisations 2 and 3 as extreme: 3 / 5
+    0.6
+    """
+    own = np.asarray(own_p, float)
+    counted = ~np.isnan(own).any(axis=1)
+    smallest = own[counted].min(axis=1) if counted.any() else np.array([])
+    observed = float(np.min(observed_p))
+    return float((np.sum(smallest <= observed) + 1) / (len(own) + 1))
+
+
+def judge_reading(sample: dict) -> dict:
+    """Every fingerprint's two-sided p of the printed tables against ``sample``
+    (:func:`simulate`), the two sets' calibrated combined p, and the Monte Carlo median of the
+    magnitude ratio (printed |d| against simulated, geometric mean over Tables III-V).
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.experiments import exact_views
+    >>> from sixpoint.study.simulated.protocol import Reading, simulate
+    >>> result = judge_reading(simulate(exact_views(), Reading(), draws=20))
+    >>> sorted(k for k in result if k.startswith("p_"))[:3]
+    ['p_agreement_II', 'p_asterisks', 'p_counts_II']
+    """
+    paper = paper_fingerprints()
+    printed = _printed_tables()
+    statistics = _statistics(sample)
+    p, own = {}, {}
+    for name, values in statistics.items():
+        p[name] = two_sided_p(values, paper[name])
+        own[name] = _own_two_sided(values)
+    consistent, _, _ = _asterisk_mask()
+    pattern = np.concatenate([sample["one_unique"][:, consistent],
+                              sample["noise_unique"].reshape(len(sample["one"]), -1)], axis=1)
+    observed = np.concatenate([printed["one_unique"][consistent], printed["noise_unique"].ravel()])
+    own_ll, observed_ll = _pattern_loglik(pattern.astype(int), observed.astype(int))
+    p["asterisks"], own["asterisks"] = _pattern_p(own_ll, observed_ll)
+    own_ll, observed_ll = _pattern_loglik(sample["two_counts"], printed["two_counts"])
+    p["counts_II"], own["counts_II"] = _pattern_p(own_ll, observed_ll)
+    result = {f"p_{name}": p[name] for name in FINGERPRINTS}
+    for label, names in (("selection", SELECTION), ("validation", VALIDATION)):
+        result[f"p_{label}"] = combined_p(np.column_stack([own[n] for n in names]),
+                                          [p[n] for n in names])
+    magnitude = statistics["magnitude_III_V"]
+    result["magnitude_ratio"] = (float(10 ** (np.nanmedian(magnitude) - paper["magnitude_III_V"]))
+                                 if (~np.isnan(magnitude)).any() else float("nan"))
+    result["missing"] = float(np.mean(np.isnan(sample["noise"]).any(axis=(1, 2, 3))))
+    return result
