@@ -55,6 +55,14 @@ def rig_centres(parameters: dict) -> np.ndarray:
     offset = radius * np.column_stack([np.cos(elevation) * np.cos(azimuth),
                                        np.cos(elevation) * np.sin(azimuth),
                                        np.full_like(azimuth, np.sin(elevation))])
+    if "tilt_deg" in parameters:
+        # the circle's axis tilted from z by tilt_deg towards tilt_azimuth_deg: the offsets
+        # rotated from the frame (x, y, z) to (e1, e2, n) of the tilted plane
+        t, a = np.radians(parameters["tilt_deg"]), np.radians(parameters["tilt_azimuth_deg"])
+        frame = np.array([[np.cos(t) * np.cos(a), np.cos(t) * np.sin(a), -np.sin(t)],
+                          [-np.sin(a), np.cos(a), 0.0],
+                          [np.sin(t) * np.cos(a), np.sin(t) * np.sin(a), np.cos(t)]])
+        offset = offset @ frame
     return np.asarray(parameters["target_cm"]) + offset
 
 

@@ -21,7 +21,7 @@ stays in the table, and the number tried stands beside the best.
 The modules: :mod:`.readings` (the factors, a reading, the experiment simulated),
 :mod:`.fingerprints`, :mod:`.pvalues` (the tests), :mod:`.search` (the crossed search, the
 choice, its validation; ``python -m sixpoint.study.simulated.protocol`` runs it) and
-:mod:`.verdict`.
+:mod:`.verdict`, and :mod:`.confidence` (the set of readings not rejected).
 """
 
 from .readings import (Reading, crossed_readings, scaled_views, views_at, simulate, simulate_many,
@@ -30,8 +30,11 @@ from .fingerprints import (paper_fingerprints, FINGERPRINTS, SELECTION, VALIDATI
 from .pvalues import (two_sided_p, combined_p, judge_reading)
 from .search import (SEARCH_DRAWS, SEARCH_SEED, search, summary_by_rig, passing_levels,
                      best_readings, validate, judged_readings, independent_counterpart, choose,
-                     load_search, format_search, main, FAMILIES, SEARCH_FILE)
+                     load_search, format_search, FAMILIES, SEARCH_FILE)
 from .verdict import (entry_bands, entry_verdicts, search_verdict)
+from .confidence import (ALPHA, amplitude, distinct_readings, confirm, confidence_set,
+                         excluded_levels, set_summary)
+from .command import main
 
 __all__ = [
     "Reading", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many",
@@ -39,4 +42,5 @@ __all__ = [
     "combined_p", "judge_reading", "SEARCH_DRAWS", "SEARCH_SEED", "search", "summary_by_rig",
     "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart",
     "choose", "load_search", "format_search", "main", "FAMILIES", "SEARCH_FILE", "entry_bands",
-    "entry_verdicts", "search_verdict"]
+    "entry_verdicts", "search_verdict", "ALPHA", "amplitude", "distinct_readings", "confirm",
+    "confidence_set", "excluded_levels", "set_summary"]

@@ -1,7 +1,7 @@
-"""``python -m sixpoint.study.simulated.protocol``: the crossed search (:func:`.search.main`)."""
+"""``python -m sixpoint.study.simulated.protocol``: the crossed search (:func:`.command.main`)."""
 
 import sys
 
-from .search import main
+from .command import main
 
 sys.exit(main())

@@ -90,7 +90,8 @@ def combined_p(own_p, observed_p) -> float:
 
 def judge_reading(sample: dict) -> dict:
     """Every fingerprint's two-sided p of the printed tables against ``sample``
-    (:func:`simulate`), the two sets' calibrated combined p, and the Monte Carlo median of the
+    (:func:`simulate`), the two sets' calibrated combined p and that of all fingerprints together
+    (``p_all``), and the Monte Carlo median of the
     magnitude ratio (printed |d| against simulated, geometric mean over Tables III-V).
 
     Examples
@@ -99,7 +100,7 @@ def judge_reading(sample: dict) -> dict:
     >>> from sixpoint.study.simulated.protocol import Reading, simulate
     >>> result = judge_reading(simulate(exact_views(), Reading(), draws=20))
     >>> sorted(k for k in result if k.startswith("p_"))[:3]
-    ['p_agreement_II', 'p_asterisks', 'p_counts_II']
+    ['p_agreement_II', 'p_all', 'p_asterisks']
     """
     paper = paper_fingerprints()
     printed = _printed_tables()
@@ -117,7 +118,8 @@ def judge_reading(sample: dict) -> dict:
     own_ll, observed_ll = _pattern_loglik(sample["two_counts"], printed["two_counts"])
     p["counts_II"], own["counts_II"] = _pattern_p(own_ll, observed_ll)
     result = {f"p_{name}": p[name] for name in FINGERPRINTS}
-    for label, names in (("selection", SELECTION), ("validation", VALIDATION)):
+    for label, names in (("selection", SELECTION), ("validation", VALIDATION),
+                         ("all", tuple(FINGERPRINTS))):
         result[f"p_{label}"] = combined_p(np.column_stack([own[n] for n in names]),
                                           [p[n] for n in names])
     magnitude = statistics["magnitude_III_V"]

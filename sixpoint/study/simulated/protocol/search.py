@@ -7,7 +7,6 @@ and the number tried stands beside the best."""
 from __future__ import annotations
 
 import pathlib
-import sys
 
 import numpy as np
 import pandas as pd
@@ -15,7 +14,7 @@ import pandas as pd
 from .readings import FACTORS, Reading, crossed_readings, simulate_many, views_at
 from .pvalues import judge_reading
 
-__all__ = ["SEARCH_DRAWS", "SEARCH_SEED", "search", "summary_by_rig", "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart", "choose", "load_search", "format_search", "main", "FAMILIES", "SEARCH_FILE"]
+__all__ = ["SEARCH_DRAWS", "SEARCH_SEED", "search", "summary_by_rig", "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart", "choose", "load_search", "format_search", "FAMILIES", "SEARCH_FILE"]
 
 #: Realisations per reading in the full search, and its seed (the validation uses others).
 SEARCH_DRAWS, SEARCH_SEED = 100, 0
@@ -193,12 +192,13 @@ def choose(table: pd.DataFrame, n=5) -> pd.DataFrame:
     return pd.concat(frames, ignore_index=True)
 
 
-#: Where :func:`main` writes the search and the notebook reads it.
+#: Where :func:`.command.main` writes the search and the notebook reads it.
 SEARCH_FILE = "noise_readings.csv"
 
 
-def load_search(directory=None) -> pd.DataFrame:
-    """The search's table as :func:`main` wrote it (``figures/noise_readings.csv``).
+def load_search(directory=None, name=SEARCH_FILE) -> pd.DataFrame:
+    """The search's table as :func:`.command.main` wrote it (``figures/noise_readings.csv``; ``name``
+    another of its files, ``noise_confidence.csv``).
 
     Examples
     --------
@@ -208,7 +208,7 @@ def load_search(directory=None) -> pd.DataFrame:
     """
     from ...report import FIGURES_DIR
     directory = FIGURES_DIR if directory is None else directory
-    return pd.read_csv(pathlib.Path(directory) / SEARCH_FILE)
+    return pd.read_csv(pathlib.Path(directory) / name)
 
 
 def format_search(table: pd.DataFrame) -> str:
@@ -228,39 +228,3 @@ def format_search(table: pd.DataFrame) -> str:
         elif column == "magnitude_ratio":
             out[column] = out[column].map(lambda v: f"{v:.4g}")
     return out.to_csv(index=False, lineterminator="\n")
-
-
-def main(argv=None) -> int:
-    """``python -m sixpoint.study.simulated.protocol [--draws N] [--out DIR]``: the full crossed
-    search on every labelled rig, written to ``DIR/noise_readings.csv`` (``make reproduce``
-    runs it before the notebooks), with a progress bar on standard error.
-
-    Examples
-    --------
-    >>> main(["--draws", "0"])
-    Traceback (most recent call last):
-    ...
-    SystemExit: --draws must be at least 10
-    """
-    import argparse
-
-    from ...report import FIGURES_DIR
-    from ..rig_fit import load_rigs
-
-    parser = argparse.ArgumentParser(prog="python -m sixpoint.study.simulated.protocol",
-                                     description="The crossed search of the noise protocol.")
-    parser.add_argument("--draws", type=int, default=SEARCH_DRAWS)
-    parser.add_argument("--out", type=pathlib.Path, default=FIGURES_DIR)
-    parser.add_argument("--workers", type=int, default=-1)
-    args = parser.parse_args(argv)
-    if args.draws < 10:
-        raise SystemExit("--draws must be at least 10")
-    from tqdm.auto import tqdm
-    table = search(load_rigs(), draws=args.draws, rng=SEARCH_SEED, workers=args.workers,
-                   progress=lambda groups: tqdm(groups, desc="groups of 16 readings",
-                                                file=sys.stderr,
-                                                mininterval=0.1 if sys.stderr.isatty() else 10))
-    args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / SEARCH_FILE).write_text(format_search(table))
-    print(f"{len(table)} readings x rigs written to {args.out / SEARCH_FILE}")
-    return 0

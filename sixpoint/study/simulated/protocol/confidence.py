@@ -1,0 +1,165 @@
+"""The verdict as a confidence set: every (rig, reading) that the combined, calibrated test over
+all fingerprints does not reject.
+
+With one set of printed tables and a grid of candidate readings, the answer is the set of
+readings not rejected at 5 %, not the single best: only one reading is true, so no correction
+across readings is due, and the set covers it with probability 95 %.  Each reading's ``p_all``
+is the smallest p of all eight fingerprints, calibrated by the same Monte Carlo
+(:func:`~.pvalues.combined_p`).  Readings that cannot be told apart are one: without rounding,
++-k read as the width at image scale f is +-k/2 as the half-width at f/2, so the width and the
+image scale enter as one *amplitude* (the noise's sd relative to the image scale, in pixels of
+an image a 50 cm object fills), and aliased rows are kept once.  Rows whose p lies near the
+threshold are judged again on more realisations (:data:`CONFIRM_DRAWS`), and every p carries
+its Monte Carlo standard error.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .readings import FACTORS
+from .search import _judged, _reading_of
+
+__all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "CONFIDENCE_FILE", "amplitude",
+           "distinct_readings", "confirm", "confidence_set", "excluded_levels",
+           "set_summary"]
+
+ALPHA = 0.05
+#: Realisations of the second look, and the range of first-look p that earns one: from 4 of
+#: 100 realisations as extreme as the paper (a first look at 1-3 of 100 rejects; the
+#: borderline count of :func:`set_summary` says how many of those lie within two standard
+#: errors of the threshold) to 0.2.
+CONFIRM_DRAWS, CONFIRM_RANGE = 1000, (0.035, 0.2)
+#: Where the search writes the rows judged again (beside ``noise_readings.csv``).
+CONFIDENCE_FILE = "noise_confidence.csv"
+_UNIT_SD = {"uniform": 1 / np.sqrt(3), "gaussian": 1.0, "signs": 1.0}
+
+
+def amplitude(table: pd.DataFrame) -> pd.Series:
+    """The noise's sd relative to the image scale, per unit of k: the unit draw's sd, times 1
+    for +-k as the half-width and 1/2 as the width, divided by the image scale ``fill``.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"distribution": ["uniform", "uniform"], "width": ["width", "half-width"],
+    ...                   "fill": [0.5, 1.0]})
+    >>> np.round(amplitude(t), 4).tolist()                 # aliases: the same amplitude
+    [0.5774, 0.5774]
+    """
+    width = np.where(table["width"] == "half-width", 1.0, 0.5)
+    sd = table["distribution"].map(_UNIT_SD).to_numpy(float)
+    return pd.Series(np.round(sd * width / table["fill"].to_numpy(float), 6), index=table.index,
+                     name="amplitude")
+
+
+def distinct_readings(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of :func:`~.search.search` with aliases kept once: rows without rounding that
+    share the rig, the amplitude and every other factor draw the same noise relative to the
+    image, so the first of them stands for all (an ``amplitude`` column is added).
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"rig": ["a"] * 2, "distribution": ["uniform"] * 2,
+    ...                   "width": ["width", "half-width"], "views": ["shared"] * 2,
+    ...                   "levels": ["scaled"] * 2, "rounding": ["none"] * 2,
+    ...                   "points": ["all"] * 2, "fill": [0.5, 1.0]})
+    >>> len(distinct_readings(t))
+    1
+    """
+    table = table.assign(amplitude=amplitude(table))
+    key = ["rig", "amplitude"] + [f for f in FACTORS if f not in ("width", "fill")]
+    rounded = table["rounding"] != "none"
+    kept = table[rounded | ~table.duplicated(key)]
+    return kept.reset_index(drop=True)
+
+
+def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers=1,
+            progress=None) -> pd.DataFrame:
+    """The rows whose first-look ``p_all`` lies in :data:`CONFIRM_RANGE`, judged again on
+    ``draws`` fresh realisations (seed ``rng``): the same columns, every p from the second look.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.protocol import Reading, search
+    >>> first = search({"in_view": load_rigs()["in_view"]}, [Reading()], draws=10).assign(p_all=0.1)
+    >>> again = confirm(first, load_rigs(), draws=20)
+    >>> len(again), float(again.loc[0, "fill"])
+    (1, 1.0)
+    """
+    low, high = CONFIRM_RANGE
+    rows = table[(table["p_all"] >= low) & (table["p_all"] <= high)]
+    pairs = [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
+    if not pairs:
+        return table.iloc[:0].copy()
+    return _judged(pairs, rigs, draws, rng, workers, progress=progress)
+
+
+def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
+                   draws=100, alpha=ALPHA) -> pd.DataFrame:
+    """Every distinct (rig, reading) with its final ``p_all`` (the second look's where there is
+    one), the realisations it rests on, its Monte Carlo standard error, and ``member``: not
+    rejected at ``alpha``.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"rig": ["a", "a"], "distribution": ["uniform"] * 2,
+    ...                   "width": ["half-width"] * 2, "views": ["shared", "independent"],
+    ...                   "levels": ["scaled"] * 2, "rounding": ["none"] * 2,
+    ...                   "points": ["all"] * 2, "fill": [1.0, 1.0], "p_all": [0.3, 0.01]})
+    >>> confidence_set(t)["member"].tolist()
+    [True, False]
+    """
+    out = distinct_readings(table)
+    out["draws"] = draws
+    if confirmed is not None and len(confirmed):
+        key = ["rig", *FACTORS]
+        again = confirmed.set_index(key)["p_all"]
+        index = pd.MultiIndex.from_frame(out[key])
+        found = index.isin(again.index)
+        out.loc[found, "p_all"] = again.reindex(index[found]).to_numpy()
+        out.loc[found, "draws"] = CONFIRM_DRAWS
+    p = out["p_all"].to_numpy(float)
+    out["p_all_se"] = np.sqrt(p * (1 - p) / (out["draws"].to_numpy(float) + 1))
+    out["member"] = out["p_all"] > alpha
+    return out
+
+
+def excluded_levels(members: pd.DataFrame, table: pd.DataFrame) -> pd.DataFrame:
+    """For each level of each factor (the rig and the amplitude too): the distinct readings
+    tried and the members of the set; a level with none is excluded at 95 %.
+
+    Examples
+    --------
+    >>> s = pd.DataFrame({"rig": ["a", "b"], "views": ["shared", "independent"],
+    ...                   "member": [True, False], "amplitude": [1.0, 1.0]})
+    >>> excluded_levels(s, s)[["factor", "level", "excluded"]].values.tolist()[:2]
+    [['rig', 'a', False], ['rig', 'b', True]]
+    """
+    rows = []
+    for factor in ("rig", "amplitude", *[f for f in FACTORS if f not in ("width", "fill")]):
+        if factor not in table:
+            continue
+        for level in dict.fromkeys(table[factor]):
+            chosen = table[table[factor] == level]
+            kept = int(chosen["member"].sum()) if "member" in chosen else 0
+            rows.append({"factor": factor, "level": level, "tried": int(len(chosen)),
+                         "members": kept, "excluded": kept == 0})
+    return pd.DataFrame.from_records(rows)
+
+
+def set_summary(members: pd.DataFrame, alpha=ALPHA) -> dict:
+    """The set in numbers: distinct readings tried, members, and how many of them lie within two
+    Monte Carlo standard errors of the threshold (the count's uncertainty).
+
+    Examples
+    --------
+    >>> s = pd.DataFrame({"member": [True, False, True], "p_all": [0.5, 0.01, 0.055],
+    ...                   "p_all_se": [0.02, 0.01, 0.007]})
+    >>> set_summary(s)
+    {'tried': 3, 'members': 2, 'borderline': 1}
+    """
+    borderline = np.abs(members["p_all"] - alpha) <= 2 * members["p_all_se"]
+    return {"tried": int(len(members)), "members": int(members["member"].sum()),
+            "borderline": int(borderline.sum())}

@@ -1,0 +1,67 @@
+"""The forensic fit (rig and shared pattern fitted together) and the confidence set."""
+
+import numpy as np
+import pytest
+
+from sixpoint.study.simulated import forensic
+from sixpoint.study.simulated import protocol as ps
+
+
+def test_steps_are_the_angles_seen_from_the_object_in_the_texts_order():
+    rng = np.random.default_rng(0)
+    theta = np.r_[rng.uniform(-5, 5, 3), 80.0, 35.0, 20.0, -40.0, 8.0, 12.5, 10.0]
+    c = forensic.centres(theta, direction=-1) - theta[:3]
+    cosine = np.sum(c[1:] * c[:-1], axis=1) / np.linalg.norm(c[1:], axis=1) ** 2
+    angles = np.degrees(np.arccos(np.clip(cosine, -1, 1)))
+    np.testing.assert_allclose(angles, [12.5, 12.5, 11.25, 10, 10, 9, 8, 8], atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(c, axis=1), 80.0)
+
+
+def test_the_committed_fit_is_in_step_with_the_code():
+    best = forensic.load_fit().iloc[0]
+    cost = float(np.sum(forensic.residuals(forensic._x(best), int(best["direction"])) ** 2))
+    assert cost == pytest.approx(best["cost"], rel=1e-6)
+
+
+def test_widening_the_bounds_never_raises_the_best_cost():
+    text, relaxed = forensic.load_fit(), forensic.load_fit(bounds="relaxed")
+    assert relaxed["cost"].iloc[0] <= text["cost"].iloc[0] * (1 + 1e-9)
+    low, high = forensic.RELAXED_BOUNDS
+    assert np.all(low <= forensic._LOW) and np.all(forensic._HIGH <= high)
+
+
+def test_the_fit_stays_within_the_texts_bounds_and_profiles_every_parameter():
+    best = forensic.load_fit().iloc[0]
+    x = forensic._x(best)[:10]
+    assert np.all(x >= forensic._LOW - 1e-9) and np.all(x <= forensic._HIGH + 1e-9)
+    profiles = forensic.load_profiles()
+    assert set(profiles["parameter"]) == set(forensic.PARAMETERS)
+
+
+def test_a_pattern_of_zeros_leaves_the_ground_truth():
+    """With no noise every fitted entry is the ground truth: the residuals are printed - truth."""
+    x = np.r_[forensic._x(forensic.load_fit().iloc[0])[:10], np.zeros(12)]
+    r = forensic.residuals(x)[:51].reshape(17, 3) * 1e-3
+    np.testing.assert_allclose(r, forensic.ground_truth() - forensic.printed_fitted(), atol=1e-9)
+
+
+def test_held_out_rows_are_never_fitted():
+    predicted = forensic.predictions(forensic.load_fit().iloc[0])
+    assert not predicted[predicted["table"].isin(["II", "V"])]["fitted"].any()
+    assert predicted[predicted["table"].isin(["III", "IV"])]["fitted"].all()
+
+
+def test_aliases_are_kept_once():
+    table = ps.load_search()
+    distinct = ps.distinct_readings(table)
+    assert (distinct.groupby("rig").size() == 1152).all()
+    assert "p_all" in table
+
+
+def test_the_confidence_set_uses_the_second_look_near_the_threshold():
+    table = ps.load_search()
+    confirmed = ps.load_search(name=ps.confidence.CONFIDENCE_FILE)
+    members = ps.confidence_set(table, confirmed)
+    assert (members["draws"] == ps.confidence.CONFIRM_DRAWS).sum() == len(
+        ps.distinct_readings(confirmed)) or len(confirmed) == 0
+    assert members["member"].equals(members["p_all"] > ps.ALPHA)
