@@ -62,6 +62,11 @@ def test_the_confidence_set_uses_the_second_look_near_the_threshold():
     table = ps.load_search()
     confirmed = ps.load_search(name=ps.confidence.CONFIDENCE_FILE)
     members = ps.confidence_set(table, confirmed)
-    assert (members["draws"] == ps.confidence.CONFIRM_DRAWS).sum() == len(
-        ps.distinct_readings(confirmed)) or len(confirmed) == 0
-    assert members["member"].equals(members["p_all"] > ps.ALPHA)
+    again = members[members["draws"] == ps.confidence.CONFIRM_DRAWS]
+    assert len(again) == len(ps.distinct_readings(confirmed))
+    key = ["rig", *ps.FACTORS]
+    second = confirmed.set_index(key)["p_all"]
+    np.testing.assert_array_equal(again.set_index(key)["p_all"], second.loc[again.set_index(key).index])
+    low, high = ps.confidence.CONFIRM_RANGE
+    first = ps.distinct_readings(table)
+    assert len(again) == int(((first["p_all"] >= low) & (first["p_all"] <= high)).sum())

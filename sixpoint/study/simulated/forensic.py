@@ -42,6 +42,7 @@ from scipy.optimize import least_squares
 from scipy.stats import qmc
 
 from ...batch import solve_three_views_batch
+from .rig import interval_steps
 from ..paper_tables import (DATA_DIR, NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth, load_paper_table, paper_points)
 
@@ -54,7 +55,6 @@ __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "F
 #: The rig's parameters, in order (the direction of travel along the arc is fitted both ways).
 PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "tilt_deg",
               "tilt_azimuth_deg", "first_angle_deg", "step_a_deg", "step_b_deg", "step_c_deg")
-_BOX_LOW, _BOX_HIGH = np.array([-1.5, 0.0, 0.0]), np.array([12.0, 19.5, 14.0])
 #: Each parameter's bounds and the words of the text (Sec. VI-A.1) that set them.
 TEXT_BOUNDS = {
     "target_x_cm": (-16.5, 27.0, "the object is 'in front of the camera': the arc's centre "
@@ -97,10 +97,8 @@ FIT_SETTINGS = {"samples": 4096, "starts": 24, "rng": 0, "max_nfev": 150}
 
 
 def _steps(theta):
-    """The eight steps (..., 8): the three step parameters sorted, the largest between views
-    1-3, the smallest between 7-9, the means of neighbours between the groups."""
-    s3, s2, s1 = np.moveaxis(np.sort(theta[..., 7:10], axis=-1), -1, 0)
-    return np.stack([s1, s1, (s1 + s2) / 2, s2, s2, (s2 + s3) / 2, s3, s3], axis=-1)
+    """The eight steps (..., 8) of the three step parameters (:func:`.rig.interval_steps`)."""
+    return interval_steps(theta[..., 7:10])
 
 
 def _frame(theta):
@@ -457,10 +455,6 @@ def predictions(best) -> pd.DataFrame:
     return pd.DataFrame.from_records(records)
 
 
-def _theta_dict(best):
-    return {p: float(best[p]) for p in PARAMETERS}
-
-
 def rig_overrides(best) -> dict:
     """The labelled rig's overrides of the first guess (``data/rig/parameters.json``) that make
     the fitted rig: centre, radius, the circle's tilt (its normal is the cameras' up), the
@@ -504,38 +498,27 @@ def pattern_table(best) -> pd.DataFrame:
 
 def fit_summary(best, predicted=None) -> dict:
     """What the fit reaches, in numbers: the fitted entries' residuals beside the printed
-    rounding, the pattern's size and the image scale at which U(-1, 1) could have drawn it,
-    and how the held-out entries compare.
+    rounding, and the pattern's size with the image scale at which U(-1, 1) could have drawn it
+    (what the fit predicts for the entries it never saw: :func:`held_out_verdicts`).
 
     Examples
     --------
     >>> s = fit_summary(load_fit().iloc[0])
     >>> sorted(s)[:3]
-    ['asterisks_matched', 'asterisks_total', 'fill_for_unit_uniform']
+    ['fill_for_unit_uniform', 'fitted_entries', 'held_out_entries']
     """
     predicted = predictions(best) if predicted is None else predicted
     fitted = predicted[predicted["fitted"]].drop_duplicates(["table", "row", "invariant"])
     fitted = fitted[~((fitted["table"] == "I") & fitted["row"].isin(["1,2,3", "4,5,6"]))]
     held = predicted[~predicted["fitted"]]
     largest = float(np.max(np.abs(np.asarray(best["pattern"], float))))
-    rows = predicted.drop_duplicates(["table", "row", "root"])
-    marked = rows[rows["printed_unique"].notna() & (rows["root"] == 1) & (rows["table"] != "II")]
-    counts_two = rows[(rows["table"] == "II")].drop_duplicates("row")
-    printed_counts = load_paper_table(2)["triplet"].value_counts()
     return {"parameters": len(PARAMETERS) + _PATTERN, "fitted_entries": int(len(fitted)),
             "rms_residual": float(np.sqrt(np.mean(fitted["difference"] ** 2))),
             "largest_residual": float(np.max(np.abs(fitted["difference"]))),
             "printed_rounding": PRINTED_ROUNDING,
             "largest_pattern_px": largest, "fill_for_unit_uniform": min(1.0, 1.0 / largest),
             "held_out_entries": int(len(held)),
-            "held_out_median_abs_difference": float(np.nanmedian(np.abs(held["difference"]))),
-            "asterisks_matched": int(np.sum(marked["printed_unique"].astype(bool)
-                                            == marked["predicted_unique"])),
-            "asterisks_total": int(len(marked)),
-            "table_two_counts_matched": int(sum(
-                printed_counts[r] == c for r, c in zip(counts_two["row"],
-                                                       counts_two["predicted_count"]))),
-            "table_two_counts_total": int(len(counts_two))}
+            "held_out_median_abs_difference": float(np.nanmedian(np.abs(held["difference"])))}
 
 
 def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE, progress=None):

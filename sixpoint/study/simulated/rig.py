@@ -17,7 +17,7 @@ import numpy as np
 from ...simulation import look_at_camera
 from ..paper_tables import DATA_DIR
 
-__all__ = ["load_rig_parameters", "rig_centres", "nine_view_rig", "write_rig",
+__all__ = ["interval_steps", "load_rig_parameters", "rig_centres", "nine_view_rig", "write_rig",
            "read_rig"]
 
 RIG_PARAMETERS = DATA_DIR / "rig" / "parameters.json"
@@ -34,6 +34,20 @@ def load_rig_parameters(path=RIG_PARAMETERS) -> dict:
     (512, 8)
     """
     return json.loads(pathlib.Path(path).read_text())
+
+
+def interval_steps(steps) -> np.ndarray:
+    """The eight steps between the nine views (..., 8) from three step sizes (..., 3), as the
+    text orders them: the sizes sorted, the largest between views 1-3, the middle one between
+    4-6, the smallest between 7-9, and the means of neighbours between the groups.
+
+    Examples
+    --------
+    >>> interval_steps([8.0, 12.0, 10.0]).tolist()
+    [12.0, 12.0, 11.0, 10.0, 10.0, 9.0, 8.0, 8.0]
+    """
+    s3, s2, s1 = np.moveaxis(np.sort(np.asarray(steps, float), axis=-1), -1, 0)
+    return np.stack([s1, s1, (s1 + s2) / 2, s2, s2, (s2 + s3) / 2, s3, s3], axis=-1)
 
 
 def _azimuths(parameters: dict) -> np.ndarray:

@@ -37,6 +37,7 @@ import pandas as pd
 from scipy.optimize import least_squares
 
 from ...kernel import invariants_of_points, kernel_layout, solve_kernel
+from .rig import interval_steps
 from ..paper_tables import (DATA_DIR, SPURIOUS_TRIPLETS, UNIQUE, ground_truth, paper_points,
                            printed_spurious)
 
@@ -70,11 +71,8 @@ _TRIPLETS = tuple(UNIQUE)
 
 
 def _steps(theta):
-    """The eight azimuth steps (..., 8): the three step parameters sorted, the largest ``s1``
-    between views 1-3, ``s2`` between 4-6, the smallest ``s3`` between 7-9, and the means of
-    neighbours between the groups."""
-    s3, s2, s1 = np.moveaxis(np.sort(theta[..., 6:9], axis=-1), -1, 0)
-    return np.stack([s1, s1, (s1 + s2) / 2, s2, s2, (s2 + s3) / 2, s3, s3], axis=-1)
+    """The eight azimuth steps (..., 8) of the three step parameters (:func:`.rig.interval_steps`)."""
+    return interval_steps(theta[..., 6:9])
 
 
 def centres(theta, direction=1) -> np.ndarray:

@@ -126,24 +126,25 @@ def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
     return out
 
 
-def excluded_levels(members: pd.DataFrame, table: pd.DataFrame) -> pd.DataFrame:
+def excluded_levels(members: pd.DataFrame) -> pd.DataFrame:
     """For each level of each factor (the rig and the amplitude too): the distinct readings
-    tried and the members of the set; a level with none is excluded at 95 %.
+    tried and the members of the set (``members``: :func:`confidence_set`); a level with none
+    is excluded at 95 %.
 
     Examples
     --------
     >>> s = pd.DataFrame({"rig": ["a", "b"], "views": ["shared", "independent"],
     ...                   "member": [True, False], "amplitude": [1.0, 1.0]})
-    >>> excluded_levels(s, s)[["factor", "level", "excluded"]].values.tolist()[:2]
+    >>> excluded_levels(s)[["factor", "level", "excluded"]].values.tolist()[:2]
     [['rig', 'a', False], ['rig', 'b', True]]
     """
     rows = []
     for factor in ("rig", "amplitude", *[f for f in FACTORS if f not in ("width", "fill")]):
-        if factor not in table:
+        if factor not in members:
             continue
-        for level in dict.fromkeys(table[factor]):
-            chosen = table[table[factor] == level]
-            kept = int(chosen["member"].sum()) if "member" in chosen else 0
+        for level in dict.fromkeys(members[factor]):
+            chosen = members[members[factor] == level]
+            kept = int(chosen["member"].sum())
             rows.append({"factor": factor, "level": level, "tried": int(len(chosen)),
                          "members": kept, "excluded": kept == 0})
     return pd.DataFrame.from_records(rows)
