@@ -31,3 +31,31 @@ def test_rounding_is_outside_the_first_order_model():
     row = table.set_index("claim").loc["first_order"]
     assert not row["holds"] and "rounding is not in the model" in row["evidence"]
     assert np.isin(table["holds"], [True, False]).all()
+
+
+def test_practical_criteria_tell_the_readings_apart():
+    """Under independent noise on the first guess an experiment of the paper's size almost never
+    finds the true solution every time; under one shared, scaled pattern it often does."""
+    from sixpoint.study.simulated.protocol import Reading
+    from sixpoint.study.simulated.rig_fit import load_rigs
+    rigs = load_rigs()
+    plain = claims.practical_verdicts(rigs["guess_60cm"], Reading(), draws=200,
+                                      rig_label="guess_60cm")
+    shared = claims.practical_verdicts(rigs["scan_best"], Reading("gaussian", "width", "shared",
+                                       "scaled", "none", "basis", 1.0), draws=200,
+                                       rig_label="scan_best")
+    assert not plain["true_found"][0] and plain["true_found"][1] < claims.SHOWN
+    assert shared["true_found"][0] and shared["uniqueness"][0]
+    assert claims.PAPER_PROBLEMS == 23
+
+
+def test_a_claim_is_undetermined_where_the_members_disagree():
+    import pandas as pd
+    from sixpoint.study.simulated.protocol import FACTORS, Reading
+    from sixpoint.study.simulated.rig_fit import load_rigs
+    members = pd.DataFrame([{"rig": "guess_60cm", **Reading().factors()},
+                            {"rig": "scan_best", **dict(zip(FACTORS, ("gaussian", "width", "shared",
+                             "scaled", "none", "basis", 1.0)))}])
+    table = claims.set_verdicts(members, load_rigs(), draws=200).set_index("claim")
+    assert table.loc["true_found", "verdict"] == "undetermined"
+    assert table.loc["true_found", "members it holds under"] == "1 of 2"

@@ -86,9 +86,27 @@ def test_reproduce_one_table(capsys, tmp_path):
                     extensions=[add_reproduce])
     out, _ = capsys.readouterr()
     assert code == 0
-    assert out.splitlines() == [f"wrote {tmp_path / 'table3_ours.csv'}",
-                                f"wrote {tmp_path / 'table3_ours.md'}"]
-    assert (tmp_path / "table3_ours.csv").is_file() and (tmp_path / "table3_ours.md").is_file()
+    assert out.splitlines()[1:] == [f"wrote {tmp_path / 'table3_fit.csv'}",
+                                    f"wrote {tmp_path / 'table3_fit.md'}"]
+    assert out.splitlines()[0].startswith("reading fit: the rig and one noise pattern")
+    assert (tmp_path / "table3_fit.csv").is_file() and (tmp_path / "table3_fit.md").is_file()
+
+
+def test_reproduce_a_table_under_the_plain_reading(capsys, tmp_path):
+    """The fit's table sets each printed entry beside the fitted value; the plain reading
+    writes the one-draw table of notebook 03 and says which it used."""
+    import pandas as pd
+    from sixpoint.study.commands import add_reproduce
+    code = cli.main(["reproduce", "--table", "III", "--reading", "plain", "--out", str(tmp_path),
+                     "--quiet"], extensions=[add_reproduce])
+    out, _ = capsys.readouterr()
+    assert code == 0 and out.splitlines()[0].startswith("reading plain: independent")
+    assert (tmp_path / "table3_ours.csv").is_file() and not (tmp_path / "table3_fit.csv").exists()
+    cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
+             extensions=[add_reproduce])
+    fit = pd.read_csv(tmp_path / "table3_fit.csv")
+    assert len(fit) == 18 and {"printed", "predicted", "difference"} <= set(fit.columns)
+    assert fit.loc[0, "printed"] == 0.527054
 
 
 def test_reproduce_help_lists_tables(capsys):
@@ -138,5 +156,5 @@ def test_reproduce_shows_the_table(capsys, tmp_path):
                     extensions=[add_reproduce])
     out, _ = capsys.readouterr()
     lines = out.splitlines()
-    shown = lines[lines.index(f"wrote {tmp_path / 'table3_ours.md'}") + 1]
-    assert code == 0 and shown.startswith("  |") and "noise" in shown
+    shown = lines[lines.index(f"wrote {tmp_path / 'table3_fit.md'}") + 1]
+    assert code == 0 and shown.startswith("  |") and "printed" in shown

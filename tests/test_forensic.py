@@ -70,3 +70,14 @@ def test_the_confidence_set_uses_the_second_look_near_the_threshold():
     low, high = ps.confidence.CONFIRM_RANGE
     first = ps.distinct_readings(table)
     assert len(again) == int(((first["p_all"] >= low) & (first["p_all"] <= high)).sum())
+
+
+def test_the_explorer_opens_on_the_sets_most_compatible_member():
+    """STUDY_READING is the member of the confidence set with the largest p (it must move with
+    the set), and the plain reading is the text's."""
+    from sixpoint.study.explorer.app import PLAIN_READING, STUDY_READING
+    members = ps.confidence_set(ps.load_search(), ps.load_search(name=ps.confidence.CONFIDENCE_FILE))
+    top = members[members["member"]].sort_values("p_all", ascending=False, kind="stable").iloc[0]
+    rig, levels = STUDY_READING
+    assert (top["rig"], *(top[f] for f in ps.FACTORS)) == (rig, *levels)
+    assert PLAIN_READING[1] == tuple(getattr(ps.Reading(levels="scaled"), f) for f in ps.FACTORS)

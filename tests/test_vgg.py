@@ -7,7 +7,6 @@ import pytest
 
 from sixpoint import vgg
 from sixpoint.study.real import real_data
-from sixpoint.study.real.sequence_study import CUBE_CORNERS, sequence_views, table_six
 from sixpoint.simulation import project, random_problem
 
 HAVE_DATA = bool(os.environ.get(vgg.ENVIRONMENT_VARIABLE)) and os.path.isdir(
@@ -66,16 +65,7 @@ class TestLoader:
             vgg.read_matches(path)
 
 
-class TestSimulatedSequence:
-    def test_views_inside_images(self):
-        views = sequence_views()
-        assert views.shape == (24, 6, 2) and views.min() > 0 and views.max() < 512
 
-    def test_table_six_exact_is_truth(self):
-        table = table_six(noise=0.0, draws=5)
-        from sixpoint import space_invariants
-        np.testing.assert_allclose(table[["alpha", "beta", "gamma"]].to_numpy(),
-                                   np.tile(space_invariants(CUBE_CORNERS), (13, 1)), rtol=1e-8)
 
 
 @pytest.fixture(scope="module")

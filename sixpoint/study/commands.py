@@ -9,9 +9,11 @@ __all__ = ["add_reproduce"]
 
 
 def _reproduce(args) -> int:
-    from .reproduce import TABLES, reproduce
+    from .reproduce import READINGS, TABLES, reproduce
     names = list(TABLES) if args.table == "all" else [args.table]
-    written = reproduce(names, progress=not args.quiet, out=args.out)
+    if any(name in ("I", "II", "III", "IV", "V") for name in names):
+        print(f"reading {args.reading}: {READINGS[args.reading]}")
+    written = reproduce(names, progress=not args.quiet, out=args.out, reading=args.reading)
     for path in written:
         print(f"wrote {path}")
         if path.suffix == ".md" and not args.quiet:
@@ -24,7 +26,8 @@ def _reproduce(args) -> int:
 
 
 def add_reproduce(commands) -> None:
-    """Add ``reproduce [--table NAME] [--out DIR] [--quiet]`` to the subparsers ``commands``.
+    """Add ``reproduce [--table NAME] [--reading fit|plain] [--out DIR] [--quiet]`` to the
+    subparsers ``commands``.
 
     Examples
     --------
@@ -33,10 +36,14 @@ def add_reproduce(commands) -> None:
     >>> args.table, str(args.out)
     ('I', 'x')
     """
-    from .reproduce import TABLES
+    from .reproduce import READINGS, TABLES
     reproduce = commands.add_parser(
         "reproduce", help="regenerate the paper's tables and figures (default: figures/)")
     reproduce.add_argument("--table", choices=["all", *TABLES], default="all")
+    reproduce.add_argument("--reading", choices=list(READINGS), default="fit",
+                           help="Tables I-V under the study's fit (default: each printed entry "
+                                "beside the fitted rig and pattern's value) or the plain reading "
+                                "(independent noise on the first guess of the rig)")
     reproduce.add_argument("--out", type=pathlib.Path, default=None,
                            help="directory for the tables and figures (default: figures/ of the "
                                 "checkout, else ./figures)")

@@ -3,6 +3,13 @@
 Each entry of :data:`TABLES` calls the same package functions as the notebooks, with the same
 parameters and seeds, and writes to the directory the caller names (default ``figures/`` in a
 checkout, see :func:`sixpoint.study.report.default_output`).
+
+Tables I-V come under one of two :data:`READINGS`: ``fit`` (the default), the study's answer --
+every printed entry beside the value of the rig and the shared noise pattern fitted together to
+Tables I, III and IV (:mod:`sixpoint.study.simulated.forensic`, notebook 10; Tables II and V
+and the asterisks are its predictions) -- written as ``tableN_fit``; and ``plain``, the text's
+plain reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the first
+guess of the rig ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it.
 """
 
 from __future__ import annotations
@@ -10,7 +17,29 @@ from __future__ import annotations
 import pathlib
 import sys
 
-__all__ = ["TABLES", "reproduce"]
+__all__ = ["TABLES", "READINGS", "reproduce"]
+
+#: The readings Tables I-V can be regenerated under, and what each is.
+READINGS = {
+    "fit": "the rig and one noise pattern shared by the nine views, scaled by k, fitted together "
+           "to Tables I, III and IV (notebook 10); each printed entry beside the fit's value",
+    "plain": "independent U(-k, k) on every coordinate, one draw scaled by k, on the first guess "
+             "of the rig guess_60cm (notebooks 02, 03)",
+}
+
+
+def _fit_table(number):
+    def run(bar, out):
+        from .report import save_table
+        from .simulated import forensic
+        predicted = forensic.predictions(forensic.load_fit().iloc[0])
+        table = predicted[predicted["table"] == number].drop(columns="table")
+        save_table(table.reset_index(drop=True), f"table{_NUMBER[number]}_fit", digits=6,
+                   directory=out)
+    return run
+
+
+_NUMBER = {"I": 1, "II": 2, "III": 3, "IV": 4, "V": 5}
 
 
 def _table_one(bar, out):
@@ -52,9 +81,11 @@ def _distance(bar, out):
 
 
 def _table_six(bar, out):
+    from .real import table_six
     from .report import save_table
-    from .real.sequence_study import table_six
-    save_table(table_six(noise=1.0), "table6_ours", digits=4, directory=out)
+    from .simulated.protocol import Reading
+    save_table(table_six.table_bands(Reading(), "quarter of the area"), "table6_ours", digits=4,
+               directory=out)
 
 
 def _table_seven(bar, out):
@@ -74,27 +105,38 @@ def _table_seven(bar, out):
                    f"table7_{name}_{''.join(map(str, views))}", digits=6, directory=out)
 
 
-#: Table name -> function writing it (and its figure) under figures/.
+#: Table name -> function writing it (and its figure) under figures/ (Tables I-V under the
+#: plain reading; :data:`FIT_TABLES` under the fit).
 TABLES = {
     "I": _table_one, "II": _table_two,
     "III": _noise_table((1, 2, 3), 3), "IV": _noise_table((4, 5, 6), 4),
     "V": _noise_table((7, 8, 9), 5), "monte-carlo": _monte_carlo, "distance": _distance,
     "VI": _table_six, "VII": _table_seven,
 }
+FIT_TABLES = {name: _fit_table(name) for name in _NUMBER}
 
 
-def reproduce(names, progress: bool = True, out=None) -> list:
+def reproduce(names, progress: bool = True, out=None, reading: str = "fit") -> list:
     """Regenerate the named tables (keys of :data:`TABLES`) under ``out`` (default
-    :func:`~sixpoint.study.report.default_output`), with tqdm progress bars on stderr; returns
-    the paths written.
+    :func:`~sixpoint.study.report.default_output`), Tables I-V under ``reading`` (a key of
+    :data:`READINGS`), with tqdm progress bars on stderr; returns the paths written.
+
+    Raises
+    ------
+    ValueError
+        ``reading`` is not one of :data:`READINGS`.
 
     Examples
     --------
     >>> import pathlib, tempfile
     >>> out = pathlib.Path(tempfile.mkdtemp())
     >>> [p.name for p in reproduce(["III"], progress=False, out=out)]
+    ['table3_fit.csv', 'table3_fit.md']
+    >>> [p.name for p in reproduce(["III"], progress=False, out=out, reading="plain")]
     ['table3_ours.csv', 'table3_ours.md']
     """
+    if reading not in READINGS:
+        raise ValueError(f"`reading` must be one of {list(READINGS)}, got {reading!r}")
     from tqdm import tqdm
 
     from .report import default_output
@@ -105,5 +147,5 @@ def reproduce(names, progress: bool = True, out=None) -> list:
     bar = lambda iterable, label: tqdm(iterable, desc=label, disable=not progress,
                                        file=sys.stderr, leave=False)
     for name in names:
-        TABLES[name](bar, out)
+        (FIT_TABLES if reading == "fit" and name in FIT_TABLES else TABLES)[name](bar, out)
     return sorted(p for p in out.iterdir() if before.get(p) != p.stat().st_mtime_ns)

@@ -23,7 +23,8 @@ from ...error_model import first_order_sd
 from ...solve import solve_three_views
 from ..simulated.experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
 
-__all__ = ["Exploration", "explore", "printed_entry", "ExplorerFigure", "summary", "widget",
+__all__ = ["STUDY_READING", "PLAIN_READING", "Exploration", "explore", "printed_entry",
+           "ExplorerFigure", "summary", "widget",
            "OFFSET_MAGNIFICATION"]
 
 #: The image panels draw each point's offset (noisy - exact) magnified by this factor.
@@ -342,6 +343,16 @@ def summary(result: Exploration) -> str:
     return "\n".join(lines)
 
 
+#: Where the explorer opens: the member of notebook 10's confidence set with the largest p
+#: (one reading the printed tables do not reject; the set holds others), as (rig, Reading
+#: arguments).  A test keeps it in step with ``figures/confidence_set.csv``.
+STUDY_READING = ("scan_best", ("gaussian", "width", "shared", "scaled", "none", "basis", 1.0))
+#: The plain reading of the text, one click away: independent U(-k, k) on every coordinate of
+#: every point, on the first guess of the rig.
+PLAIN_READING = ("guess_60cm", ("uniform", "half-width", "independent", "scaled", "none", "all",
+                                1.0))
+
+
 def widget():
     """The explorer's controls (ipywidgets) around :func:`explore`: the noise level on the paper's
     levels, the triplet, the labelled rig, and each factor of the noise protocol
@@ -351,7 +362,9 @@ def widget():
     the figure (an ``Image`` widget holding :meth:`ExplorerFigure.png`, sent as binary) and
     the text beneath it (the solutions, the first-order sd and, where Tables III-V print the
     entry, the printed value beside the Monte Carlo's band); an update that raises shows its
-    traceback beneath them, until the next update succeeds.
+    traceback beneath them, until the next update succeeds.  It opens on the study's reading
+    (:data:`STUDY_READING`); two buttons after the controls set the study's reading or the
+    plain one (:data:`PLAIN_READING`).
 
     Returns
     -------
@@ -371,6 +384,13 @@ def widget():
     >>> noise.value = 2.5                              # a move updates the text in place
     >>> "first-order sd" in text.value and errors.outputs == ()
     True
+    >>> values = {c.description: c.value for c in controls.children[:-2]}
+    >>> values["rig"], values["views"]                 # it opens on the study's reading
+    ('scan_best', 'shared')
+    >>> controls.children[-1].click()                  # the plain reading, one click away
+    >>> values = {c.description: c.value for c in controls.children[:-2]}
+    >>> values["rig"], values["views"], values["distribution"]
+    ('guess_60cm', 'independent', 'uniform')
     """
     import html
 
@@ -385,6 +405,8 @@ def widget():
                                  description="triplet"),
                 widgets.Dropdown(options=list(load_rigs()), description="rig"),
                 *(widgets.Dropdown(options=list(FACTORS[f]), description=f) for f in factors)]
+    buttons = [widgets.Button(description=label) for label in ("the study's reading",
+                                                                  "the plain reading")]
     figure = ExplorerFigure()
     width, height = (figure.figure.get_size_inches() * figure.figure.dpi).round().astype(int)
     image = widgets.Image(format="png", layout=widgets.Layout(width=f"{width}px",
@@ -414,12 +436,31 @@ def widget():
             if failed:
                 errors.outputs, failed[:] = (), []
 
+    held = []                                   # a button's several changes: one update
+
+    def observed(change):
+        if not held:
+            update(change)
+
+    def choose(rig_reading):
+        rig, levels = rig_reading
+        chosen = {"rig": rig, **dict(zip(FACTORS, levels))}
+        held.append(True)
+        try:
+            for control in controls[2:]:
+                control.value = chosen[control.description]
+        finally:
+            held.pop()
+        update()
+
     for control in controls:
-        control.observe(update, names="value")
-    update()
-    for control in controls:                    # three columns that share the cell's width
+        control.observe(observed, names="value")
+    buttons[0].on_click(lambda _: choose(STUDY_READING))
+    buttons[1].on_click(lambda _: choose(PLAIN_READING))
+    choose(STUDY_READING)
+    for control in controls + buttons:          # three columns that share the cell's width
         control.layout.width = "95%"
-    box = widgets.VBox([widgets.GridBox(controls, layout=widgets.Layout(
+    box = widgets.VBox([widgets.GridBox(controls + buttons, layout=widgets.Layout(
         grid_template_columns="repeat(3, minmax(0, 1fr))")), image, text, errors])
     box.add_class("sixpoint-explorer")
     return box

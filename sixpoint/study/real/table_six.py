@@ -38,7 +38,7 @@ from ..paper_tables import load_paper_table
 
 __all__ = ["PAPER_TRUTH", "TRIPLETS", "PORTIONS", "cube_corners", "choose_basis", "six_points",
            "azimuths", "distance_residuals", "views", "simulate", "table_bands", "band_verdicts",
-           "claim_verdicts", "error_bands", "DISTANCE_ONE"]
+           "claim_verdicts", "error_bands", "DISTANCE_ONE", "MEASUREMENT_CM", "UNTESTABLE"]
 
 #: Table VI's printed ground truth.
 PAPER_TRUTH = np.array([3.155082, 1.357450, 0.073426])
@@ -180,6 +180,20 @@ def distance_residuals() -> pd.DataFrame:
                          "printed": printed, "fitted": printed + np.array(residuals)})
 
 
+def _cameras(portion):
+    """The 24 cameras (24, 3, 4): from 2 m, 20 degrees up, every camera looking at the
+    object's centre, with the focal length at which its 30 cm span fills :data:`PORTIONS`'s
+    pixels."""
+    target = cube_corners().mean(axis=0)
+    focal = PORTIONS[portion] * _RADIUS_CM / _OBJECT_CM
+    K = np.array([[focal, 0, 256.0], [0, focal, 256.0], [0, 0, 1.0]])
+    azimuth, elevation = np.radians(azimuths() - 90.0), np.radians(_ELEVATION_DEG)
+    centres = target + _RADIUS_CM * np.column_stack([
+        np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
+        np.full_like(azimuth, np.sin(elevation))])
+    return np.array([look_at_camera(c, target, calibration=K) for c in centres])
+
+
 def views(portion="quarter of the area") -> np.ndarray:
     """Exact views (24, 6, 2) of :func:`six_points` from 2 m, 20 degrees up, every camera
     looking at the object's centre, with the focal length at which its 30 cm span fills
@@ -191,63 +205,92 @@ def views(portion="quarter of the area") -> np.ndarray:
     >>> v.shape, bool(np.ptp(v[0], axis=0).max() < 256)
     ((24, 6, 2), True)
     """
-    points = six_points()
-    target = cube_corners().mean(axis=0)
-    focal = PORTIONS[portion] * _RADIUS_CM / _OBJECT_CM
-    K = np.array([[focal, 0, 256.0], [0, focal, 256.0], [0, 0, 1.0]])
-    azimuth, elevation = np.radians(azimuths() - 90.0), np.radians(_ELEVATION_DEG)
-    centres = target + _RADIUS_CM * np.column_stack([
-        np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
-        np.full_like(azimuth, np.sin(elevation))])
     # rounded to 1e-9 px: the projection's last bits differ between numeric back-ends, and
     # the near-degenerate triplets of a short arc amplify them
-    return np.round(project(np.array([look_at_camera(c, target, calibration=K)
-                                      for c in centres]), points), 9)
+    return np.round(project(_cameras(portion), six_points()), 9)
+
+
+#: The text's estimate of the cubes' measurement error (Sec. VI-B: "+-2 mm"), cm.
+MEASUREMENT_CM = 0.2
+
+
+def _measured_views(portion, draws, rng):
+    """Exact views (draws, 24, 6, 2) of the six points as they may really be when the printed
+    ground truth comes from coordinates measured to +-``MEASUREMENT_CM``: each coordinate of
+    each point moved by U(-0.2, 0.2) cm, one draw per realisation."""
+    offsets = rng.uniform(-MEASUREMENT_CM, MEASUREMENT_CM, (draws, 6, 3))
+    points = np.concatenate([six_points() + offsets, np.ones((draws, 6, 1))], axis=-1)
+    image = np.einsum("vij,dpj->dvpi", _cameras(portion), points)
+    return np.round(image[..., :2] / image[..., 2:], 9)
 
 
 def simulate(reading, portion="quarter of the area", level=1.0, draws=1000, rng=0,
-             triplets=TRIPLETS) -> dict:
+             triplets=TRIPLETS, measurement=False) -> dict:
     """``draws`` realisations of Table VI's rows under ``reading`` at +-``level`` px: the
-    closest solution per row (draws, rows, 3) and whether it was unique (draws, rows).
+    closest solution per row (draws, rows, 3) and whether it was unique (draws, rows).  With
+    ``measurement`` the ground truth's own error is drawn too: the points the images see
+    differ from the measured ones by up to +-2 mm per coordinate (:data:`MEASUREMENT_CM`),
+    while the invariants are still compared with the printed ground truth.
 
     Examples
     --------
     >>> from sixpoint.study.simulated.protocol import Reading
     >>> simulate(Reading(), draws=3)["closest"].shape
     (3, 13, 3)
+    >>> simulate(Reading(), draws=3, measurement=True)["closest"].shape
+    (3, 13, 3)
     """
     noise = reading.noise()
+    generator = np.random.default_rng(rng)
     exact = views(portion)
-    unit = noise.unit(np.random.default_rng(rng), draws, len(exact))
-    noisy = noise.perturb(exact, unit, level)
+    unit = noise.unit(generator, draws, len(exact))
+    if measurement:
+        measured = _measured_views(portion, draws, generator)
+        base = np.round(measured) if noise.rounding == "before" else measured
+        noisy = base + level * unit
+        noisy = np.round(noisy) if noise.rounding == "after" else noisy
+    else:
+        noisy = noise.perturb(exact, unit, level)
     problems = np.stack([noisy[:, [v - 1 for v in t]] for t in triplets], axis=1)
     result = solve_three_views_batch(problems.reshape(-1, 3, 6, 2))
     closest = result.closest(PAPER_TRUTH).reshape(draws, len(triplets), 3)
     return {"closest": closest, "unique": (result.counts == 1).reshape(draws, len(triplets))}
 
 
-def table_bands(reading, portion="quarter of the area", level=1.0, draws=1000, rng=0):
+def table_bands(reading, portion="quarter of the area", level=1.0, draws=1000, rng=0,
+                measurement=False):
     """Every printed entry of Table VI beside its central 95 % Monte Carlo band: one row per
     triplet and invariant (printed, low, high, inside, the share unique and the printed
-    asterisk).
+    asterisk), and its d as the paper prints it -- the difference from the mean of the first
+    11 rows, as Table VI's printed mean is (:func:`sixpoint.study.paper_tables.table_six_statistics_check`)
+    -- beside the band of the same difference (``printed_d``, ``d_low``, ``d_high``,
+    ``d_inside``).  ``measurement`` draws the ground truth's own +-2 mm error too
+    (:func:`simulate`).
 
     Examples
     --------
     >>> from sixpoint.study.simulated.protocol import Reading
-    >>> len(table_bands(Reading(), draws=20))
-    39
+    >>> bands = table_bands(Reading(), draws=20)
+    >>> len(bands), bool(bands["d_inside"].dtype == bool)
+    (39, True)
     """
-    sample = simulate(reading, portion, level, draws, rng)
+    sample = simulate(reading, portion, level, draws, rng, measurement=measurement)
     printed = _printed()
+    values = printed[["alpha", "beta", "gamma"]].astype(float).to_numpy()
+    printed_d = values - values[:11].mean(axis=0)
+    d = sample["closest"] - np.nanmean(sample["closest"][:, :11], axis=1, keepdims=True)
     rows = []
     for i, (t, (_, row)) in enumerate(zip(TRIPLETS, printed.iterrows())):
         low, high = np.nanpercentile(sample["closest"][:, i], [2.5, 97.5], axis=0)
+        d_low, d_high = np.nanpercentile(d[:, i], [2.5, 97.5], axis=0)
         for j, name in enumerate(("alpha", "beta", "gamma")):
             value = float(row[name])
             rows.append({"triplet": ",".join(map(str, t)), "invariant": name, "printed": value,
                          "low": low[j], "high": high[j], "inside": bool(low[j] <= value <= high[j]),
                          "printed_unique": bool(row[f"unique_{name}"]),
-                         "share_unique": float(np.mean(sample["unique"][:, i]))})
+                         "share_unique": float(np.mean(sample["unique"][:, i])),
+                         "printed_d": printed_d[i, j], "d_low": d_low[j], "d_high": d_high[j],
+                         "d_inside": bool(d_low[j] <= printed_d[i, j] <= d_high[j])})
     return pd.DataFrame.from_records(rows)
 
 
@@ -268,9 +311,13 @@ def band_verdicts(bands: dict) -> pd.DataFrame:
             printed=("printed_unique", lambda v: v.all() if v.all() or not v.any() else None),
             share=("share_unique", "first")).dropna()
         matched = int(np.sum((marks["share"] > 0.5) == marks["printed"].astype(bool)))
-        records.append({"reading": label,
-                        "entries inside the 95 % band": f"{int(frame['inside'].sum())} of {len(frame)}",
-                        "asterisks matched": f"{matched} of {len(marks)}"})
+        record = {"reading": label,
+                  "entries inside the 95 % band": f"{int(frame['inside'].sum())} of {len(frame)}",
+                  "asterisks matched": f"{matched} of {len(marks)}"}
+        if "d_inside" in frame:
+            record["d (from the mean of the first 11 rows) inside"] = (
+                f"{int(frame['d_inside'].sum())} of {len(frame)}")
+        records.append(record)
     return pd.DataFrame.from_records(records)
 
 
@@ -279,10 +326,19 @@ def _relative_errors(closest):
         return np.abs(closest - PAPER_TRUTH) / np.abs(PAPER_TRUTH)
 
 
+#: What the simulation says of the two claims the paper explains by a corner that moves.
+UNTESTABLE = ("not testable by a simulation without a corner whose physical point moves with the "
+              "view direction (the paper's explanation)")
+
+
 def claim_verdicts(reading, portion="quarter of the area", level=1.0, draws=1000,
                    rng=0) -> pd.DataFrame:
     """The claims of Sec. VI-B judged from ``draws`` realisations under ``reading``, and on the
-    printed table itself: one row per claim with ``simulated`` and ``printed`` verdicts.
+    printed table itself: one row per claim with ``simulated`` and ``printed`` verdicts, and
+    ``testable``: whether a simulation without the paper's explanation can test the claim.
+    The paper explains two of them (the largest distance not the best, distance 2 degraded) by
+    corners that are not the same physical point from view to view; no reading here models
+    that, so their simulated verdicts test the model, not the paper.
 
     Examples
     --------
@@ -333,12 +389,14 @@ def claim_verdicts(reading, portion="quarter of the area", level=1.0, draws=1000
             ("gamma has the larger relative error", gamma_worse, relative, printed_relative)):
         (s_holds, s_evidence), (p_holds, p_evidence) = test(simulated), test(paper)
         rows.append({"claim": claim, "simulated": bool(s_holds), "simulated evidence": s_evidence,
-                     "printed": bool(p_holds), "printed evidence": p_evidence})
+                     "printed": bool(p_holds), "printed evidence": p_evidence,
+                     "testable": (UNTESTABLE if test in (largest_not_best, two_degraded)
+                                  else "yes")})
     one = float(np.nanmedian(relative[n:]))
     rows.append({"claim": "at distance 1 the results are too bad to be useful",
                  "simulated": one > 0.5, "simulated evidence": f"median relative error {one:.2g} "
                  f"over {DISTANCE_ONE} (holds: above 0.5)", "printed": None,
-                 "printed evidence": "not printed"})
+                 "printed evidence": "not printed", "testable": "yes"})
     return pd.DataFrame.from_records(rows)
 
 

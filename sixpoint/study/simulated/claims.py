@@ -18,7 +18,8 @@ from .experiments import NOISE_LEVELS, TABLE_I_TRIPLETS, ground_truth
 from .noise_readings import TABLE_NOISE_TRIPLETS, noise_covariance
 from .protocol import Reading, simulate, views_at
 
-__all__ = ["CLAIMS", "claim_verdicts", "claims_table"]
+__all__ = ["CLAIMS", "PAPER_PROBLEMS", "SHOWN", "NOTICED", "PRACTICAL", "claim_verdicts",
+           "claims_table", "practical_verdicts", "set_verdicts"]
 
 #: The claims judged, in the paper's words, with where they stand.
 CLAIMS = {
@@ -134,3 +135,96 @@ def claims_table(readings: dict, draws=1000, rng=3) -> pd.DataFrame:
         frame = claim_verdicts(views, reading, draws, rng, rig_label)
         frames.append(frame.assign(reading=label)[["claim", "reading", "holds", "evidence"]])
     return pd.concat(frames, ignore_index=True)
+
+
+#: An experiment of the paper's size: the distinct problems of Tables I, III-V (Table I's rows
+#: 1,2,3 and 4,5,6 are rows of Tables III and IV).
+PAPER_PROBLEMS = len(TABLE_I_TRIPLETS) - 2 + len(TABLE_NOISE_TRIPLETS) * len(NOISE_LEVELS)
+#: The criteria of practical size: a printed observation ("always", "never") is compatible with
+#: a reading when an experiment of the paper's size shows it with probability at least
+#: ``SHOWN``; two triplets' accuracies differ noticeably when their median relative errors
+#: differ by more than a factor ``NOTICED``.
+SHOWN, NOTICED = 0.05, 2.0
+#: The claims judged with those criteria, each with its criterion in words.
+PRACTICAL = {
+    "graceful": "the median relative error grows with the level, by no more than a quarter "
+                "backwards, and stays below 10 % at +-5.5 px",
+    "true_found": f"an experiment of the paper's size ({PAPER_PROBLEMS} problems) finds a real "
+                  f"solution within 10 % of the truth in every problem with probability at "
+                  f"least {SHOWN}",
+    "uniqueness": f"an experiment of the paper's size shows 1,2,3 and 7,8,9 multiple at every "
+                  f"level and 4,5,6 unique up to +-3.5 px with probability at least {SHOWN}",
+    "triplets_alike": f"the three triplets' median relative errors at +-1.5 px within a factor "
+                      f"{NOTICED:g} (a difference a reader of Tables III-V would notice)",
+    "distance_helps": "Spearman correlation of Table I's order with the median relative error "
+                      "below -0.3",
+}
+
+
+def practical_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=None) -> dict:
+    """Each claim of :data:`PRACTICAL` judged with its criterion of practical size from
+    ``draws`` realisations of the whole experiment under ``reading`` (as :func:`claim_verdicts`):
+    claim -> (holds, the number behind it).
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> result = practical_verdicts(load_rigs()["in_view"], Reading(), draws=20, rig_label="in_view")
+    >>> sorted(result) == sorted(PRACTICAL)
+    True
+    """
+    if rig_label is not None:
+        views = views_at(views, rig_label, reading.fill)
+    sample = simulate(np.asarray(views, float), reading, draws, rng)
+    error = _relative_error(sample["noise"])                       # (n, 3, 6)
+    median = np.nanmedian(error, axis=0)
+    graceful = bool(np.all(np.diff(median, axis=1) > -0.25 * median[:, 1:])
+                    and np.all(median[:, -1] < 0.1))
+    one = _relative_error(sample["one"])                            # (n, 7)
+    distinct = [i for i, t in enumerate(TABLE_I_TRIPLETS) if t not in TABLE_NOISE_TRIPLETS]
+    found = np.concatenate([one[:, distinct], error.reshape(len(error), -1)], axis=1) < 0.1
+    every = float(np.mean(np.all(found, axis=1)))
+    unique = sample["noise_unique"]                                 # (n, 3, 6)
+    up_to = np.array(NOISE_LEVELS) <= 3.5
+    pattern = float(np.mean(~unique[:, 0].any(axis=1) & ~unique[:, 2].any(axis=1)
+                            & unique[:, 1][:, up_to].all(axis=1)))
+    at = NOISE_LEVELS.index(1.5)
+    medians = np.nanmedian(error[:, :, at], axis=0)
+    factor = float(np.max(medians) / np.min(medians))
+    rho = float(stats.spearmanr(np.arange(len(TABLE_I_TRIPLETS)),
+                                np.nanmedian(one, axis=0)).statistic)
+    return {"graceful": (graceful, float(median[:, -1].max())),
+            "true_found": (every >= SHOWN, every), "uniqueness": (pattern >= SHOWN, pattern),
+            "triplets_alike": (factor <= NOTICED, factor),
+            "distance_helps": (rho < -0.3, rho)}
+
+
+def set_verdicts(members: pd.DataFrame, rigs: dict, draws=1000, rng=3) -> pd.DataFrame:
+    """Each claim of :data:`PRACTICAL` judged under every member of a confidence set
+    (``members``: rows of :func:`~.protocol.confidence_set` with a rig and every factor) on
+    its rig: one row per claim with its criterion, how many members it holds under, the range
+    of the number behind it, and the verdict -- "holds" under every member, "does not hold"
+    under none, "undetermined" where the members disagree.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.protocol import FACTORS
+    >>> members = pd.DataFrame([{"rig": "in_view", **Reading().factors()}])
+    >>> set_verdicts(members, load_rigs(), draws=20)["claim"].tolist() == list(PRACTICAL)
+    True
+    """
+    from .protocol import FACTORS
+    results = [practical_verdicts(rigs[row["rig"]], Reading(*(row[f] for f in FACTORS)), draws,
+                                  rng, row["rig"]) for _, row in members.iterrows()]
+    rows = []
+    for claim, criterion in PRACTICAL.items():
+        holds = np.array([r[claim][0] for r in results])
+        numbers = np.array([r[claim][1] for r in results])
+        verdict = ("holds" if holds.all() else "does not hold" if not holds.any()
+                   else "undetermined")
+        rows.append({"claim": claim, "criterion": criterion,
+                     "members it holds under": f"{int(holds.sum())} of {len(holds)}",
+                     "number behind it": f"{np.min(numbers):.2g} to {np.max(numbers):.2g}",
+                     "verdict": verdict})
+    return pd.DataFrame.from_records(rows)

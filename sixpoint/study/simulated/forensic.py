@@ -611,7 +611,7 @@ def held_out_verdicts(predicted: pd.DataFrame, summary: dict) -> pd.DataFrame:
     >>> best = load_fit().iloc[0]
     >>> table = held_out_verdicts(predictions(best), fit_summary(best))
     >>> table.columns.tolist()
-    ['held out', 'rule', 'agree', 'of']
+    ['held out', 'rule', 'agree']
     """
     tolerance = max(PRINTED_ROUNDING, summary["largest_residual"])
     p = predicted
@@ -619,8 +619,8 @@ def held_out_verdicts(predicted: pd.DataFrame, summary: dict) -> pd.DataFrame:
 
     def add(name, rule, agree):
         agree = np.asarray(agree, bool)
-        groups.append({"held out": name, "rule": rule, "agree": int(agree.sum()),
-                       "of": int(agree.size)})
+        groups.append({"held out": name, "rule": rule,
+                       "agree": f"{int(agree.sum())} of {int(agree.size)}"})
 
     five = p[p["table"] == "V"]
     add("Table V, every value", f"within {tolerance:.1e}",

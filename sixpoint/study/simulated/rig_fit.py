@@ -180,14 +180,16 @@ def sensitivity(best: dict, azimuth_step=5.0, focal_factor=1.15, elevation_step=
 def variant_parameters() -> dict:
     """The rigs beside the first guess: ``in_view`` (the guess moved back until a 50 cm object
     fits in the image), ``scan_best`` (the best of :func:`scan`) and ``centres_fit`` (the camera
-    centres fitted to Table II and the uniqueness facts, :mod:`sixpoint.study.simulated.rig_centres`), as
-    labelled overrides.
+    centres fitted to Table II and the uniqueness facts, :mod:`sixpoint.study.simulated.rig_centres`)
+    and ``forensic_fit`` (the rig fitted together with one shared noise pattern to Tables I, III
+    and IV, :mod:`sixpoint.study.simulated.forensic`), as labelled overrides.
 
     Examples
     --------
     >>> sorted(variant_parameters())
-    ['centres_fit', 'in_view', 'scan_best']
+    ['centres_fit', 'forensic_fit', 'in_view', 'scan_best']
     """
+    from . import forensic
     from .rig_centres import load_fit, rig_overrides
 
     guess = load_rig_parameters()
@@ -204,6 +206,11 @@ def variant_parameters() -> dict:
                         "spurious roots and the uniqueness facts, within the text's constraints "
                         "(sixpoint.study.simulated.rig_centres; a 50 cm object fills the image)",
                         **rig_overrides(load_fit().iloc[0])},
+        "forensic_fit": {"description": "the rig fitted together with one noise pattern shared by "
+                         "the nine views and scaled by k to Tables I, III and IV, within the "
+                         "text's bounds (sixpoint.study.simulated.forensic; the circle tilted, "
+                         "its normal the cameras' up; a 50 cm object fills the image)",
+                         **forensic.rig_overrides(forensic.load_fit().iloc[0])},
     }
 
 
@@ -228,7 +235,7 @@ def load_rigs(path=VARIANTS_FILE) -> dict:
     --------
     >>> rigs = load_rigs()
     >>> list(rigs), rigs["guess_60cm"].shape
-    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit'], (9, 6, 2))
+    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit'], (9, 6, 2))
     """
     labels = [load_rig_parameters()["label"], *json.loads(pathlib.Path(path).read_text())]
     return {label: rig_views(**variant_overrides(label, path)) for label in labels}
