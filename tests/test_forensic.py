@@ -38,6 +38,20 @@ def test_the_fit_stays_within_the_texts_bounds_and_profiles_every_parameter():
     assert set(profiles["parameter"]) == set(forensic.PARAMETERS)
 
 
+def test_the_committed_fit_has_converged():
+    """No profile point of the committed optimum costs less than it (beyond the margin), and
+    the history says so: the convergence check is the profiles, not the solver's status."""
+    best = forensic.load_fit().iloc[0]
+    profiles = forensic.load_profiles()
+    assert profiles["cost"].min() >= best["cost"] * (1 - forensic.CONVERGED_MARGIN)
+    history = forensic.load_convergence()
+    for bounds in ("text", "relaxed"):
+        assert history[bounds]["converged"]
+        last = history[bounds]["history"][-1]
+        assert last["profiles_lowest"] >= last["cost"] * (1 - forensic.CONVERGED_MARGIN)
+    assert history["text"]["history"][-1]["cost"] == pytest.approx(best["cost"], rel=1e-9)
+
+
 def test_a_pattern_of_zeros_leaves_the_ground_truth():
     """With no noise every fitted entry is the ground truth: the residuals are printed - truth."""
     x = np.r_[forensic._x(forensic.load_fit().iloc[0])[:10], np.zeros(12)]

@@ -46,6 +46,20 @@ def test_uniqueness_hinge_counts_mismatches():
     assert np.all(hinge[unique] > 0) and np.all(hinge[~unique] == 0)
 
 
+def test_each_uniqueness_fact_weighs_as_the_marks_it_governs():
+    """A fact's squared residual counts once per printed mark it governs: the hinge of
+    {1,2,3} (Table I's row and Table III's six) weighs seven times that of a Table I row."""
+    views = rig_fit.rig_views()
+    _, margin = rc._fingerprints(views[None])
+    unique = np.array([paper_tables.UNIQUE[t] for t in rc._TRIPLETS])
+    raw = np.where(unique, np.maximum(0.0, rc.MARGIN - margin[0]),
+                   np.maximum(0.0, margin[0] + rc.MARGIN))
+    governed = np.array([paper_tables.governed_entries()[t] for t in rc._TRIPLETS])
+    hinge = rc.residuals(views[None])[0, 12:]
+    np.testing.assert_allclose(hinge ** 2, rc.UNIQUENESS_WEIGHT ** 2 * governed * raw ** 2)
+    assert sum(governed) == 25 and governed[rc._TRIPLETS.index((7, 8, 9))] == 6
+
+
 def test_committed_fit_is_in_step():
     """The stored best's cost is what the code computes, it is a local optimum (a further
     refinement lowers it by less than 0.1 %), and it lies within the text's bounds."""
@@ -85,3 +99,10 @@ def test_describe_agrees_with_the_count():
     table = rc.describe(best)
     facts = table[table["fingerprint"].str.startswith("uniqueness")]
     assert (~facts["agrees"]).sum() == best["unique_mismatches"]
+
+
+def test_widening_the_bounds_never_raises_the_best_cost():
+    text, relaxed = rc.load_fit(), rc.load_fit(bounds="relaxed")
+    assert relaxed["cost"].iloc[0] <= text["cost"].iloc[0] * (1 + 1e-9)
+    assert np.all(rc.RELAXED_BOUNDS[0] <= rc.BOUNDS[0])
+    assert np.all(rc.BOUNDS[1] <= rc.RELAXED_BOUNDS[1])

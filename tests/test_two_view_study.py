@@ -63,3 +63,18 @@ def test_the_peer_adds_its_columns_and_changes_nothing_else():
     assert "two_views_opencv_median_rel_error" not in alone
     assert beside["numpy_opencv_median_difference"].iloc[0] < 1e-4       # the two solvers agree
     assert beside[alone.columns].equals(alone)
+
+
+def test_members_that_disagree_leave_the_claim_undetermined():
+    """Under a shared pattern on the sixth point three views win; with every point perturbed
+    they do not (notebook 08): a set holding both is undetermined."""
+    import pandas as pd
+
+    from sixpoint.study.beyond.two_view_study import set_verdicts
+    from sixpoint.study.simulated.protocol import Reading
+    shared = {"rig": "scan_best",
+              **Reading(views="shared", levels="scaled", points="sixth").factors()}
+    every_point = {"rig": "scan_best",
+                   **Reading(views="shared", levels="scaled", points="all").factors()}
+    row = set_verdicts(pd.DataFrame([shared, every_point]), draws=100).iloc[0]
+    assert row["members it holds under"] == "1 of 2" and row["verdict"] == "undetermined"

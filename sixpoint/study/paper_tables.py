@@ -14,7 +14,7 @@ import pandas as pd
 from ..invariants import space_invariants
 
 __all__ = ["DATA_DIR", "PAPER_DIR", "SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS",
-           "NOISE_LEVELS", "UNIQUE", "SPURIOUS_TRIPLETS", "paper_points", "ground_truth",
+           "NOISE_LEVELS", "UNIQUE", "SPURIOUS_TRIPLETS", "governed_entries", "paper_points", "ground_truth",
            "load_paper_table", "printed_spurious", "printed_difference_check", "scaling_fit",
            "table_six_statistics_check"]
 
@@ -32,6 +32,37 @@ NOISE_LEVELS = (0.5, 1.5, 2.5, 3.5, 4.5, 5.5)
 UNIQUE = {(4, 5, 6): True, (5, 7, 9): True, (4, 5, 7): True, (1, 2, 3): False,
           (1, 4, 8): False, (2, 5, 8): False, (1, 5, 9): False, (4, 6, 7): False,
           (5, 6, 7): False, (7, 8, 9): False}
+
+
+def governed_entries() -> dict:
+    """How many printed marks each uniqueness fact of :data:`UNIQUE` governs: the marks (an
+    asterisk or its absence, a root count) that state the triplet's fact as :data:`UNIQUE`
+    does -- Table I's row (the alpha mark; row 1,3,5 stars gamma alone and states no fact),
+    every row of Tables III, IV and V for their triplets, and Table II's root count for the
+    triplets no other table shows.  A fit of the rig weighs each fact by them.
+
+    Examples
+    --------
+    >>> governed = governed_entries()
+    >>> governed[(1, 2, 3)], governed[(4, 5, 6)], governed[(7, 8, 9)], governed[(4, 6, 7)]
+    (7, 5, 6, 1)
+    """
+    marks = []
+    one = load_paper_table(1).iloc[:len(TABLE_I_TRIPLETS)]
+    for t, unique in zip(TABLE_I_TRIPLETS, one["unique_alpha"].astype(bool)):
+        if t != (1, 3, 5):
+            marks.append((t, bool(unique)))
+    for n, t in ((3, (1, 2, 3)), (4, (4, 5, 6)), (5, (7, 8, 9))):
+        marks += [(t, bool(u)) for u in load_paper_table(n)["unique"]]
+    shown = {t for t, _ in marks}
+    counts = load_paper_table(2)["triplet"].value_counts()
+    for label, count in counts.items():
+        t = tuple(int(v) for v in label.split(","))
+        if t not in shown:
+            marks.append((t, count == 1))
+    return {t: sum(1 for m, u in marks if m == t and u == UNIQUE[t]) for t in UNIQUE}
+
+
 #: Triplets whose spurious roots Table II prints.
 SPURIOUS_TRIPLETS = ((4, 6, 7), (5, 6, 7))
 

@@ -15,7 +15,7 @@ from ..simulated.experiments import closest_in_batch, ground_truth, paper_points
 from ..simulated.rig import read_rig
 
 __all__ = ["EXTRA_POINT", "opencv_seven_point", "two_view_comparison", "two_view_comparison_under",
-           "comparison_verdict", "comparison_table"]
+           "comparison_verdict", "comparison_table", "SET_CRITERION", "set_verdicts"]
 
 #: The seventh point of the two-view route (cm), inside the six points' volume.
 EXTRA_POINT = np.array([5.0, 9.0, 5.0])
@@ -236,3 +236,45 @@ def comparison_table(comparisons: dict) -> pd.DataFrame:
         frames.append(frame)
     names = ["reading", "seventh"] if isinstance(next(iter(comparisons)), tuple) else ["label"]
     return pd.concat(frames, keys=list(comparisons), names=names)
+
+
+#: The criterion of "three views are more accurate than Sturm's two" under a member of the
+#: confidence set (:func:`set_verdicts`).
+SET_CRITERION = ("three views win more than half the paired draws (sign-test p < 0.01) at "
+                 "+-0.5, 1.5 and 3.5 px, the seventh point perturbed as the sixth and exact")
+
+
+def set_verdicts(members: pd.DataFrame, draws=100, rng=0, progress=None) -> pd.DataFrame:
+    """The claim "three views are more accurate than Sturm's two" judged under every member of
+    a confidence set (``members``: rows with a rig and every factor of
+    :data:`sixpoint.study.simulated.protocol.FACTORS`), on its rig, by
+    :func:`two_view_comparison_under` with ``draws`` paired draws per level and each choice of
+    the seventh point: one row as :func:`sixpoint.study.simulated.claims.set_verdicts` writes
+    them (the criterion :data:`SET_CRITERION`, how many members it holds under, the smallest
+    share won by three views, and the verdict -- "undetermined" where the members disagree).
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.protocol import Reading
+    >>> members = pd.DataFrame([{"rig": "in_view", **Reading(views="shared").factors()}])
+    >>> set_verdicts(members, draws=10).columns.tolist()
+    ['claim', 'criterion', 'members it holds under', 'number behind it', 'verdict']
+    """
+    from ..simulated.protocol import FACTORS, Reading
+
+    rows = [row for _, row in members.iterrows()]
+    holds, shares = [], []
+    for row in (rows if progress is None else progress(rows)):
+        reading = Reading(*(row[f] for f in FACTORS))
+        comparisons = [two_view_comparison_under(row["rig"], reading, draws=draws, rng=rng,
+                                                 seventh=seventh)
+                       for seventh in ("as_sixth", "exact")]
+        holds.append(all(_judgement(c)[0] for c in comparisons))
+        shares.append(min(float(c["three_views_win_share"].min()) for c in comparisons))
+    holds = np.array(holds)
+    verdict_ = ("holds" if holds.all() else "does not hold" if not holds.any()
+                else "undetermined")
+    return pd.DataFrame([{"claim": "three_views_beat_two", "criterion": SET_CRITERION,
+                          "members it holds under": f"{int(holds.sum())} of {len(holds)}",
+                          "number behind it": f"{min(shares):.2g} to {max(shares):.2g}",
+                          "verdict": verdict_}])

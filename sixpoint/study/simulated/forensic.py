@@ -47,9 +47,10 @@ from ..paper_tables import (DATA_DIR, NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_T
                             ground_truth, load_paper_table, paper_points)
 
 __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "FIT_FILE",
-           "PROFILES_FILE", "FIT_SETTINGS", "centres", "exact_views", "fitted_problems",
-           "printed_fitted", "residuals", "fit", "profiles", "predictions", "rig_overrides",
-           "write_fit", "load_fit", "load_profiles", "pattern_table", "fit_summary",
+           "PROFILES_FILE", "FIT_SETTINGS", "CONVERGED_MARGIN", "CONVERGE_ROUNDS", "centres",
+           "exact_views", "fitted_problems", "printed_fitted", "residuals", "fit", "profiles",
+           "converge", "on_bounds", "predictions", "rig_overrides", "write_fit", "load_fit",
+           "load_convergence", "load_profiles", "pattern_table", "fit_summary",
            "held_out_verdicts", "main"]
 
 #: The rig's parameters, in order (the direction of travel along the arc is fitted both ways).
@@ -268,8 +269,9 @@ def _jacobian(x, direction, step=1e-6):
     return ((values[1:] - values[0]) / h[:, None]).T
 
 
-def _refine(x0, direction, bounds, max_nfev, fixed=None):
-    """Least squares from ``x0``; ``fixed`` (index, value) holds one rig parameter."""
+def _refine(x0, direction, bounds, max_nfev, fixed=None, full_output=False):
+    """Least squares from ``x0``; ``fixed`` (index, value) holds one rig parameter; the
+    parameters and the cost (and the solver's status with ``full_output``)."""
     low = np.r_[bounds[0], np.full(_PATTERN, -_PATTERN_BOUND)]
     high = np.r_[bounds[1], np.full(_PATTERN, _PATTERN_BOUND)]
     free = np.ones(len(x0), bool)
@@ -287,7 +289,8 @@ def _refine(x0, direction, bounds, max_nfev, fixed=None):
                              jac=lambda z: _jacobian(full(z), direction)[:, free],
                              bounds=(low[free], high[free]), max_nfev=max_nfev, x_scale="jac")
     x = full(solution.x)
-    return x, float(np.sum(residuals(x, direction) ** 2))
+    cost = float(np.sum(residuals(x, direction) ** 2))
+    return (x, cost, int(solution.status)) if full_output else (x, cost)
 
 
 def _linear_patterns(thetas, direction, step=0.05):
@@ -365,9 +368,10 @@ def _x(row):
 PROFILE_STEPS = (-0.1, -0.05, -0.02, -0.01, 0.0, 0.01, 0.02, 0.05, 0.1)
 
 
-def profiles(best, steps=PROFILE_STEPS, max_nfev=40) -> pd.DataFrame:
-    """Each rig parameter held at values about the best fit (``steps`` of its range, within the
-    text's bounds), everything else re-fitted: one row per parameter and value, with the cost.
+def profiles(best, steps=PROFILE_STEPS, max_nfev=40, bounds=None) -> pd.DataFrame:
+    """Each rig parameter held at values about the best fit (``steps`` of its range within the
+    text's bounds, clipped to ``bounds``, default the text's), everything else re-fitted: one
+    row per parameter and value, with the cost and the re-fitted parameters (``x``).
 
     Examples
     --------
@@ -376,14 +380,94 @@ def profiles(best, steps=PROFILE_STEPS, max_nfev=40) -> pd.DataFrame:
     >>> len(table), bool(np.all(table["cost"] <= best["cost"] * (1 + 1e-6)))
     (10, True)
     """
+    low, high = (_LOW, _HIGH) if bounds is None else bounds
     x, direction = _x(best), int(best["direction"])
     rows = []
     for i, name in enumerate(PARAMETERS):
         for s in steps:
-            value = float(np.clip(x[i] + s * (_HIGH[i] - _LOW[i]), _LOW[i], _HIGH[i]))
-            _, cost = _refine(x, direction, (_LOW, _HIGH), max_nfev, fixed=(i, value))
-            rows.append({"parameter": name, "step": s, "value": value, "cost": cost})
+            value = float(np.clip(x[i] + s * (_HIGH[i] - _LOW[i]), low[i], high[i]))
+            z, cost = _refine(x, direction, (low, high), max_nfev, fixed=(i, value))
+            rows.append({"parameter": name, "step": s, "value": value, "cost": cost, "x": z})
     return pd.DataFrame.from_records(rows)
+
+
+#: What :func:`converge` takes as no better: a cost within this relative margin of the optimum
+#: (0.1 % of the cost moves the rms residual by 0.05 %, far below the Monte Carlo spread of an
+#: entry, which is of the size of the printed deviations).
+CONVERGED_MARGIN = 1e-3
+#: The rounds of :func:`converge` at most.
+CONVERGE_ROUNDS = 10
+
+
+def _row(x, direction, cost, **extra):
+    return {**dict(zip(PARAMETERS, x[:10])), "pattern": list(map(float, x[10:])),
+            "direction": int(direction), "cost": float(cost), **extra}
+
+
+def converge(best, bounds=None, rounds=CONVERGE_ROUNDS, max_nfev=2000, profile_nfev=100,
+             progress=None):
+    """The convergence check of a fit: refine ``best`` (a row of :func:`fit`) until the solver
+    stops on its own tolerance, then profile every rig parameter (:func:`profiles`); while a
+    profile point costs less than the optimum (by more than :data:`CONVERGED_MARGIN`), refine
+    again from the cheapest one and profile again, at most ``rounds`` times.  Returns the
+    optimum (a row, with ``rounds`` and ``converged``), its profiles, and the history (one row
+    per round: the refined cost, the solver's status, the profiles' smallest cost and where).
+
+    Examples
+    --------
+    >>> best = load_fit().iloc[0]
+    >>> row, table, history = converge(best, rounds=1, max_nfev=1, profile_nfev=1,
+    ...                                progress=None)                     # doctest: +SKIP
+    """
+    bounds = (_LOW, _HIGH) if bounds is None else bounds
+    direction = int(best["direction"])
+    x, history = _x(best), []
+    for round_ in range(1, rounds + 1):
+        x, cost, status = _refine(x, direction, bounds, max_nfev, full_output=True)
+        row = pd.Series(_row(x, direction, cost))
+        table = profiles(row, max_nfev=profile_nfev, bounds=bounds)
+        lowest = table.loc[table["cost"].idxmin()]
+        history.append({"round": round_, "cost": cost, "status": status,
+                        "profiles_lowest": float(lowest["cost"]),
+                        "lowest_at": f"{lowest['parameter']} {lowest['step']:+g}"})
+        if progress is not None:
+            progress(history[-1])
+        converged = bool(lowest["cost"] >= cost * (1 - CONVERGED_MARGIN))
+        if converged or round_ == rounds:
+            break
+        x = np.asarray(lowest["x"], float)
+    best = pd.Series(_row(x, direction, cost, rounds=round_, converged=converged))
+    return best, table, pd.DataFrame.from_records(history)
+
+
+def on_bounds(best, bounds="text", tolerance=1e-3) -> dict:
+    """The rig parameters of ``best`` that sit on a bound of ``bounds`` ("text" for
+    :data:`TEXT_BOUNDS`, "relaxed" for :data:`RELAXED_BOUNDS`), within ``tolerance`` of the
+    bound's range: parameter -> "low" or "high"; the two angles about the circle (a full turn)
+    have no bound.  An optimum on a bound is the bound's, not the data's: the printed tables
+    would be fitted better beyond it.
+
+    Examples
+    --------
+    >>> row = dict(zip(PARAMETERS, _LOW)) | {"step_c_deg": 13.0}
+    >>> sorted(on_bounds(row).items())[:2]
+    [('radius_cm', 'low'), ('step_a_deg', 'low')]
+    >>> on_bounds(row)["step_c_deg"]
+    'high'
+    """
+    if bounds not in ("text", "relaxed"):
+        raise ValueError(f"`bounds` must be 'text' or 'relaxed', got {bounds!r}")
+    low, high = (_LOW, _HIGH) if bounds == "text" else RELAXED_BOUNDS
+    out = {}
+    for i, name in enumerate(PARAMETERS):
+        margin = tolerance * (high[i] - low[i])
+        if name in ("tilt_azimuth_deg", "first_angle_deg"):
+            continue
+        if best[name] <= low[i] + margin:
+            out[name] = "low"
+        elif best[name] >= high[i] - margin:
+            out[name] = "high"
+    return out
 
 
 def _evaluate(best):
@@ -521,28 +605,61 @@ def fit_summary(best, predicted=None) -> dict:
             "held_out_median_abs_difference": float(np.nanmedian(np.abs(held["difference"])))}
 
 
-def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE, progress=None):
-    """Run :func:`fit` under the text's bounds and again under :data:`RELAXED_BOUNDS` (with the
-    text's best among its starts), and :func:`profiles`; write the optima (both sets of bounds)
-    to ``data/rig/forensic_fit.json`` and the profiles beside it.
+def _records(table):
+    return [{k: (v if isinstance(v, (list, str)) else int(v) if k == "direction" else float(v))
+             for k, v in row.items() if k in (*PARAMETERS, "pattern", "direction", "cost",
+                                               "start_cost", "bounds")}
+            for _, row in table.iterrows()]
+
+
+def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE, progress=None,
+              report=None, rounds=CONVERGE_ROUNDS):
+    """Run :func:`fit` under the text's bounds and take its best to convergence
+    (:func:`converge`); run :func:`fit` again under :data:`RELAXED_BOUNDS` with that optimum
+    among its starts and take its best to convergence too.  Write the optima (both sets of
+    bounds, the converged ones first) and each convergence history to
+    ``data/rig/forensic_fit.json``, and the converged text optimum's profiles beside it.
+    ``progress`` wraps each fit's starts (as :func:`fit`'s), ``report`` receives each round of
+    the convergence.
 
     Examples
     --------
     >>> import pathlib, tempfile
     >>> folder = pathlib.Path(tempfile.mkdtemp())
     >>> write_fit({"samples": 8, "starts": 1, "max_nfev": 1}, folder / "fit.json",
-    ...           folder / "profiles.csv")                         # doctest: +SKIP
+    ...           folder / "profiles.csv", rounds=1)                 # doctest: +SKIP
     """
     settings = {**FIT_SETTINGS, **(settings or {})}
-    text = fit(**settings, progress=progress).assign(bounds="text")
-    relaxed = fit(**settings, bounds=RELAXED_BOUNDS, extra_starts=[text.iloc[0]],
-                  progress=progress).assign(bounds="relaxed")
-    records = [{k: (v if isinstance(v, (list, str)) else float(v) if k != "direction" else int(v))
-                for k, v in row.items()} for _, row in pd.concat([text, relaxed]).iterrows()]
-    pathlib.Path(fit_path).write_text(json.dumps({"settings": settings, "optima": records},
-                                                 indent=1) + "\n")
-    table = profiles(text.iloc[0])
-    table.to_csv(profiles_path, index=False, float_format="%.6g", lineterminator="\n")
+    say = (lambda record: None) if report is None else report
+    optima, convergence = [], {}
+    text_best = None
+    for name, bounds in (("text", (_LOW, _HIGH)), ("relaxed", RELAXED_BOUNDS)):
+        starts = [] if text_best is None else [text_best]
+        table = fit(**settings, bounds=bounds, extra_starts=starts, progress=progress)
+        best, profile, history = converge(table.iloc[0], bounds=bounds, rounds=rounds,
+                                          progress=lambda h, n=name: say({"bounds": n, **h}))
+        optima += _records(pd.concat([best.to_frame().T, table]).assign(bounds=name))
+        convergence[name] = {"converged": bool(best["converged"]),
+                             "rounds": int(best["rounds"]),
+                             "history": history.to_dict("records")}
+        if name == "text":
+            text_best, text_profile = best, profile
+    pathlib.Path(fit_path).write_text(json.dumps(
+        {"settings": settings, "converged_margin": CONVERGED_MARGIN, "convergence": convergence,
+         "optima": optima}, indent=1) + "\n")
+    text_profile.drop(columns="x").to_csv(profiles_path, index=False, float_format="%.6g",
+                                          lineterminator="\n")
+
+
+def load_convergence(path=FIT_FILE) -> dict:
+    """The convergence histories of :func:`write_fit`, by bounds ("text", "relaxed").
+
+    Examples
+    --------
+    >>> sorted(load_convergence())
+    ['relaxed', 'text']
+    """
+    return json.loads(pathlib.Path(path).read_text())["convergence"]
 
 
 def load_fit(path=FIT_FILE, bounds="text") -> pd.DataFrame:
@@ -572,7 +689,8 @@ def load_profiles(path=PROFILES_FILE) -> pd.DataFrame:
 
 def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.forensic [--samples N] [--starts K]``: the fit,
-    its relaxed check and its profiles, written to ``data/rig/`` (a few minutes).
+    its relaxed check, their convergence and the profiles, written to ``data/rig/`` (about 25
+    minutes on one core).
 
     Examples
     --------
@@ -591,7 +709,8 @@ def main(argv=None) -> int:
     if args.samples < 1 or args.starts < 1:
         raise SystemExit("--samples and --starts must be at least 1")
     write_fit({"samples": args.samples, "starts": args.starts},
-              progress=lambda plan: tqdm(plan, desc="starts refined", file=sys.stderr))
+              progress=lambda plan: tqdm(plan, desc="starts refined", file=sys.stderr),
+              report=lambda record: tqdm.write(str(record), file=sys.stderr))
     print(f"wrote {FIT_FILE} and {PROFILES_FILE}")
     return 0
 

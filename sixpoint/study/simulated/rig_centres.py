@@ -16,6 +16,9 @@ neighbours), with bounds (:data:`BOUNDS`) that keep "about 10 degrees" to 7-13 d
 * the ten uniqueness facts of :data:`sixpoint.study.paper_tables.UNIQUE`, as a hinge on a signed
   margin: the spurious pair's imaginary part (positive: one real root) or minus half their
   distance (negative: three real roots), so that the fit can move across the double root;
+  each fact weighed by the printed marks it governs
+  (:func:`sixpoint.study.paper_tables.governed_entries`: {7,8,9} multiple states six rows of
+  Table V, a Table I row one);
 
 and the fit adds the text's "object in front of the camera": the six points inside the 512 px
 image when a 50 cm object at the arc's radius fills it (:func:`in_image_overflow`).
@@ -38,8 +41,8 @@ from scipy.optimize import least_squares
 
 from ...kernel import invariants_of_points, kernel_layout, solve_kernel
 from .rig import interval_steps
-from ..paper_tables import (DATA_DIR, SPURIOUS_TRIPLETS, UNIQUE, ground_truth, paper_points,
-                           printed_spurious)
+from ..paper_tables import (DATA_DIR, SPURIOUS_TRIPLETS, UNIQUE, governed_entries,
+                            ground_truth, paper_points, printed_spurious)
 
 __all__ = ["PARAMETERS", "BOUNDS", "MARGIN", "UNIQUENESS_WEIGHT", "centres",
            "residuals", "fit", "profiles", "describe", "rig_overrides", "spurious_table",
@@ -56,18 +59,22 @@ PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "elevati
 BOUNDS = (np.array([-16.5, -15.0, -15.0, 50.0, -30.0, -180.0, 7.0, 7.0, 7.0]),
           np.array([27.0, 34.5, 29.0, 600.0, 80.0, 180.0, 13.0, 13.0, 13.0]))
 #: The bounds with the text's constraints relaxed, to see which of them bind: the arc's centre
-#: within 30 cm of the box, a radius from 40 cm, any elevation, steps of 4 to 16 degrees.
+#: within 30 cm of the box, a radius from 40 cm, an elevation of -80 to 80 degrees, steps of 4
+#: to 16 degrees.
 RELAXED_BOUNDS = (np.array([-31.5, -30.0, -30.0, 40.0, -80.0, -180.0, 4.0, 4.0, 4.0]),
                   np.array([42.0, 49.5, 44.0, 600.0, 80.0, 180.0, 16.0, 16.0, 16.0]))
 #: The uniqueness hinge's margin, in the signed margin's units (asinh of invariants): a
 #: triplet counts as agreeing once it is this far on the right side of the double root.
 MARGIN = 0.05
-#: Weight of each uniqueness residual against a spurious-root component.
+#: Weight of each printed uniqueness mark against a spurious-root component; a fact's residual
+#: is weighed by this times the square root of the marks it governs (so that its square counts
+#: once per mark).
 UNIQUENESS_WEIGHT = 3.0
 #: Weight of each view's in-image residual (:func:`in_image_overflow`): the six points lie in
 #: the 512 px image when the calibration object fills it.
 IN_IMAGE_WEIGHT = 10.0
 _TRIPLETS = tuple(UNIQUE)
+_HINGE_WEIGHTS = UNIQUENESS_WEIGHT * np.sqrt([governed_entries()[t] for t in _TRIPLETS])
 
 
 def _steps(theta):
@@ -130,7 +137,7 @@ def _fingerprints(views_batch):
 def residuals(views_batch) -> np.ndarray:
     """Residuals (M, 22) of rigs given by their exact views (M, 9, 6, 2): Table II's spurious
     roots (12, asinh scale, the better pairing of computed and printed roots per triplet) and the
-    ten uniqueness hinges (weighted by :data:`UNIQUENESS_WEIGHT`).
+    ten uniqueness hinges (weighted by :data:`UNIQUENESS_WEIGHT` and the marks each governs).
 
     Examples
     --------
@@ -146,7 +153,7 @@ def residuals(views_batch) -> np.ndarray:
                       [:, :, None, None], straight, swapped)
     unique = np.array([UNIQUE[t] for t in _TRIPLETS])
     hinge = np.where(unique, np.maximum(0.0, MARGIN - margin), np.maximum(0.0, margin + MARGIN))
-    out = np.concatenate([better.reshape(len(better), -1), UNIQUENESS_WEIGHT * hinge], axis=1)
+    out = np.concatenate([better.reshape(len(better), -1), _HINGE_WEIGHTS * hinge], axis=1)
     return np.where(np.isfinite(out), out, 1e3)
 
 
@@ -389,8 +396,10 @@ FIT_SETTINGS = {"samples": 60000, "starts": 16, "rng": 0}
 
 def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE):
     """Run :func:`fit` with ``settings`` (default :data:`FIT_SETTINGS`) within the text's
-    :data:`BOUNDS` and within :data:`RELAXED_BOUNDS`, and write the optima (best first) and the
-    profiles of the first's best (:func:`improved_profiles`).  Takes a few minutes.
+    :data:`BOUNDS` and within :data:`RELAXED_BOUNDS` (with the text's optimum among the relaxed
+    fit's starts, so that widening the bounds never raises the best cost), and write the optima
+    (best first) and the profiles of the first's best (:func:`improved_profiles`).  Takes
+    about twenty minutes.
 
     Examples
     --------
@@ -402,12 +411,26 @@ def write_fit(settings=None, fit_path=FIT_FILE, profiles_path=PROFILES_FILE):
         optima = fit(**settings, bounds=bounds)
         if label == "text":
             optima, table = improved_profiles(optima)
+            text_best = optima.iloc[0]
+        else:
+            optima = _widened(optima, text_best)
         text[label] = {
             "bounds": [list(map(float, b)) for b in bounds],
             "optima": _records(optima)}
     pathlib.Path(fit_path).write_text(json.dumps(text, indent=1) + "\n")
     pathlib.Path(profiles_path).write_text(table.round(6).to_csv(index=False,
                                                                   lineterminator="\n"))
+
+
+def _widened(optima, start):
+    """``optima`` (a fit within :data:`RELAXED_BOUNDS`) with one more fit refined from
+    ``start`` (the text's optimum, inside the relaxed bounds), best first."""
+    direction = int(start["direction"])
+    theta, cost = _solve(_theta(start), direction, bounds=RELAXED_BOUNDS)
+    row = {**dict(zip(PARAMETERS, theta)), "direction": direction, "cost": cost,
+           "unique_mismatches": _mismatches(theta, direction)}
+    return pd.concat([pd.DataFrame([row]), optima], ignore_index=True).sort_values(
+        "cost", kind="stable", ignore_index=True)
 
 
 def _records(optima):
@@ -444,15 +467,18 @@ def improved_profiles(optima, rounds=5):
 
 def refine_committed(fit_path=FIT_FILE, profiles_path=PROFILES_FILE) -> None:
     """:func:`improved_profiles` of the committed fit (a minute or two instead of the whole
-    fit): the optima within the text's bounds and the profiles, rewritten.
+    fit): the optima within the text's bounds and the profiles, rewritten, and the relaxed
+    optima with a fit from the text's optimum among them.
 
     Examples
     --------
     >>> refine_committed("/tmp/f.json", "/tmp/p.csv")             # doctest: +SKIP
     """
-    text = json.loads(pathlib.Path(FIT_FILE).read_text())
-    optima, table = improved_profiles(load_fit())
+    text = json.loads(pathlib.Path(fit_path).read_text())
+    optima, table = improved_profiles(load_fit(fit_path))
     text["text"]["optima"] = _records(optima)
+    text["relaxed"]["optima"] = _records(_widened(load_fit(fit_path, bounds="relaxed"),
+                                                  optima.iloc[0]))
     pathlib.Path(fit_path).write_text(json.dumps(text, indent=1) + "\n")
     pathlib.Path(profiles_path).write_text(table.round(6).to_csv(index=False,
                                                                   lineterminator="\n"))

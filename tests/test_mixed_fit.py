@@ -1,0 +1,53 @@
+"""The mixed model: the forensic fit's shared pattern plus an independent part per view."""
+
+import numpy as np
+import pytest
+
+from sixpoint.study.simulated import forensic
+from sixpoint.study.simulated import mixed_fit as mixed
+
+
+@pytest.fixture(scope="module")
+def best():
+    return forensic.load_fit().iloc[0]
+
+
+def test_without_an_independent_part_the_model_is_the_shared_fit(best):
+    computed = mixed.simulate(best, 0.0, draws=1)["fitted"][0]
+    r = forensic.residuals(forensic._x(best), int(best["direction"]))[:51].reshape(17, 3)
+    np.testing.assert_allclose(computed, forensic.printed_fitted() + 1e-3 * r, atol=1e-9)
+
+
+def test_the_test_is_two_sided(best):
+    """Too small an independent part leaves the shared fit's residuals far outside the draws'
+    spread; too large a part makes the tables far noisier than printed; between lies a size
+    that is not rejected."""
+    table = mixed.goodness_of_fit(best, grid=(0.001, 0.03, 1.0), draws=300)
+    quiet, middle, noisy = table.to_dict("records")
+    assert quiet["p_all"] < 0.05 and quiet["p_values"] < 0.05
+    assert noisy["p_all"] < 0.05 and noisy["p_magnitude"] < 0.05
+    assert middle["p_all"] > 0.05
+    assert mixed.size_set(table)["members"] == [0.03]
+
+
+def test_held_out_entries_are_never_fitted():
+    fitted = {(t, k) for _, _, t, k in forensic._fitted_list()}
+    held_out = {(t, k) for _, _, t, k in forensic._held_out_list()}
+    assert not fitted & held_out
+    printed = mixed._held_out_printed()
+    assert printed.shape == (len(held_out), 3)
+    assert not np.isin(np.round(printed, 6), np.round(forensic.printed_fitted(), 6)).any()
+
+
+def test_a_printed_state_never_drawn_gets_the_floor(best):
+    """At s = 0 every realisation is the shared fit: a printed fact it does not show has p
+    1 / (n + 1), one it shows has p 1."""
+    bands = mixed.held_out_bands(best, 0.0, draws=9)
+    states = bands[bands["entry"].isin(["asterisk", "root count"])]
+    assert set(np.round(states["p"], 9)) <= {0.1, 1.0}
+    assert set(states["share"]) <= {0.0, 1.0}
+
+
+def test_a_negative_size_is_refused(best):
+    with pytest.raises(ValueError, match="`s`"):
+        mixed.simulate(best, -0.1)
