@@ -15,6 +15,9 @@ export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+# The longest notebooks first, so that two at a time finish together.
+LONGEST_FIRST := notebooks/10_forensic_fit.ipynb notebooks/07_beyond_the_paper.ipynb \
+                 notebooks/05_real_images.ipynb notebooks/08_noise_readings.ipynb
 
 .PHONY: setup reproduce test test-notebooks stress benchmark lock clean execute/%
 
@@ -39,7 +42,8 @@ RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS))
 reproduce: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
 	$(PY) -m sixpoint.study.simulated.protocol
-	$(MAKE) -j2 $(addprefix execute/,$(RUN_NOTEBOOKS))
+	$(MAKE) -j2 $(addprefix execute/,$(filter $(RUN_NOTEBOOKS),$(LONGEST_FIRST)) \
+	  $(filter-out $(LONGEST_FIRST),$(RUN_NOTEBOOKS)))
 
 execute/%.ipynb: $(STAMP)
 	cd $(dir $*) && $(CURDIR)/$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
@@ -50,15 +54,20 @@ ifeq ($(SIXPOINT_VGG_DATA),)
 NBVAL_SKIP := $(foreach nb,$(REAL_DATA_NOTEBOOKS),--ignore=$(nb))
 endif
 
+# pytest-xdist workers (2 cores); the notebooks go one notebook per worker (--dist loadscope
+# keeps a notebook's cells in order on one kernel, as nbval requires). TEST_WORKERS=0 runs serially.
+TEST_WORKERS ?= 2
+
 test: $(STAMP)
 	$(VENV)/bin/ruff check sixpoint tests
-	$(PY) -m pytest sixpoint tests README.md
+	$(PY) -m pytest -n $(TEST_WORKERS) sixpoint tests README.md
 	$(MAKE) test-notebooks
 
-# The notebooks alone, e.g. under another numeric back-end (see .ci/run).
+# The notebooks alone, e.g. under another numeric back-end.
 test-notebooks: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
-	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
+	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadscope --nbval notebooks \
+	  --nbval-sanitize-with notebooks/sanitize.cfg $(NBVAL_SKIP)
 
 # The browser test ten times, then the whole suite once, with every core kept busy by another
 # process (tests/stress/under_load.py): the tests wait for states, never for time.
