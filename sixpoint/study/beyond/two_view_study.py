@@ -260,6 +260,7 @@ def set_verdicts(members: pd.DataFrame, draws=100, rng=0, progress=None) -> pd.D
     >>> set_verdicts(members, draws=10).columns.tolist()
     ['claim', 'criterion', 'members it holds under', 'number behind it', 'verdict']
     """
+    from ..simulated.claims import set_row
     from ..simulated.protocol import FACTORS, Reading
 
     rows = [row for _, row in members.iterrows()]
@@ -271,10 +272,4 @@ def set_verdicts(members: pd.DataFrame, draws=100, rng=0, progress=None) -> pd.D
                        for seventh in ("as_sixth", "exact")]
         holds.append(all(_judgement(c)[0] for c in comparisons))
         shares.append(min(float(c["three_views_win_share"].min()) for c in comparisons))
-    holds = np.array(holds)
-    verdict_ = ("holds" if holds.all() else "does not hold" if not holds.any()
-                else "undetermined")
-    return pd.DataFrame([{"claim": "three_views_beat_two", "criterion": SET_CRITERION,
-                          "members it holds under": f"{int(holds.sum())} of {len(holds)}",
-                          "number behind it": f"{min(shares):.2g} to {max(shares):.2g}",
-                          "verdict": verdict_}])
+    return pd.DataFrame([set_row("three_views_beat_two", SET_CRITERION, holds, shares)])

@@ -19,7 +19,7 @@ from .noise_readings import TABLE_NOISE_TRIPLETS, noise_covariance
 from .protocol import Reading, simulate, views_at
 
 __all__ = ["CLAIMS", "PAPER_PROBLEMS", "SHOWN", "NOTICED", "PRACTICAL", "claim_verdicts",
-           "claims_table", "practical_verdicts", "set_verdicts"]
+           "claims_table", "practical_verdicts", "set_verdicts", "set_row"]
 
 #: The claims judged, in the paper's words, with where they stand.
 CLAIMS = {
@@ -219,12 +219,24 @@ def set_verdicts(members: pd.DataFrame, rigs: dict, draws=1000, rng=3) -> pd.Dat
                                   rng, row["rig"]) for _, row in members.iterrows()]
     rows = []
     for claim, criterion in PRACTICAL.items():
-        holds = np.array([r[claim][0] for r in results])
-        numbers = np.array([r[claim][1] for r in results])
-        verdict = ("holds" if holds.all() else "does not hold" if not holds.any()
-                   else "undetermined")
-        rows.append({"claim": claim, "criterion": criterion,
-                     "members it holds under": f"{int(holds.sum())} of {len(holds)}",
-                     "number behind it": f"{np.min(numbers):.2g} to {np.max(numbers):.2g}",
-                     "verdict": verdict})
+        rows.append(set_row(claim, criterion, [r[claim][0] for r in results],
+                            [r[claim][1] for r in results]))
     return pd.DataFrame.from_records(rows)
+
+
+def set_row(claim, criterion, holds, numbers) -> dict:
+    """One claim's row of :func:`set_verdicts` from whether it holds under each member
+    (``holds``) and the number behind it under each (``numbers``): "holds" under every member,
+    "does not hold" under none, "undetermined" where they disagree.
+
+    Examples
+    --------
+    >>> set_row("c", "a criterion", [True, False], [0.2, 0.05])["verdict"]
+    'undetermined'
+    """
+    holds, numbers = np.asarray(holds, bool), np.asarray(numbers, float)
+    verdict = "holds" if holds.all() else "does not hold" if not holds.any() else "undetermined"
+    return {"claim": claim, "criterion": criterion,
+            "members it holds under": f"{int(holds.sum())} of {len(holds)}",
+            "number behind it": f"{np.min(numbers):.2g} to {np.max(numbers):.2g}",
+            "verdict": verdict}

@@ -321,6 +321,12 @@ def _linear_patterns(thetas, direction, step=0.05):
     return out, cost
 
 
+def _row(x, direction, cost, **extra):
+    """One fit as a record: the rig parameters, the pattern (a list), direction and cost."""
+    return {**dict(zip(PARAMETERS, x[:10])), "pattern": list(map(float, x[10:])),
+            "direction": int(direction), "cost": float(cost), **extra}
+
+
 def fit(samples=4096, starts=24, rng=0, max_nfev=150, bounds=None, extra_starts=(),
         progress=None) -> pd.DataFrame:
     """The rig and the pattern fitted together, from many starts: ``samples`` rigs drawn within
@@ -355,8 +361,7 @@ def fit(samples=4096, starts=24, rng=0, max_nfev=150, bounds=None, extra_starts=
                      int(row["direction"]), float("nan")))
     for x0, direction, start_cost in (plan if progress is None else progress(plan)):
         x, cost = _refine(x0, direction, bounds, max_nfev)
-        records.append({**dict(zip(PARAMETERS, x[:10])), "pattern": x[10:].tolist(),
-                        "direction": direction, "cost": cost, "start_cost": start_cost})
+        records.append(_row(x, direction, cost, start_cost=start_cost))
     return pd.DataFrame.from_records(records).sort_values("cost", ignore_index=True)
 
 
@@ -397,11 +402,6 @@ def profiles(best, steps=PROFILE_STEPS, max_nfev=40, bounds=None) -> pd.DataFram
 CONVERGED_MARGIN = 1e-3
 #: The rounds of :func:`converge` at most.
 CONVERGE_ROUNDS = 10
-
-
-def _row(x, direction, cost, **extra):
-    return {**dict(zip(PARAMETERS, x[:10])), "pattern": list(map(float, x[10:])),
-            "direction": int(direction), "cost": float(cost), **extra}
 
 
 def converge(best, bounds=None, rounds=CONVERGE_ROUNDS, max_nfev=2000, profile_nfev=100,

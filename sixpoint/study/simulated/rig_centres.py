@@ -250,10 +250,15 @@ def fit(samples=20000, starts=12, rng=0, directions=(1, -1), max_nfev=200,
                                for chunk in np.array_split(thetas, max(1, samples // 2000))])
         for start in thetas[np.argsort(cost, kind="stable")[:starts]]:
             theta, cost = _solve(start, direction, max_nfev=max_nfev, bounds=bounds)
-            records.append({**dict(zip(PARAMETERS, theta)), "direction": direction,
-                            "cost": cost, "unique_mismatches": _mismatches(theta, direction)})
+            records.append(_fit_row(theta, direction, cost))
     table = pd.DataFrame.from_records(records)
     return table.sort_values("cost", kind="stable", ignore_index=True)
+
+
+def _fit_row(theta, direction, cost):
+    """One fit as a record: the parameters, direction, cost and mismatched uniqueness facts."""
+    return {**dict(zip(PARAMETERS, theta)), "direction": direction, "cost": cost,
+            "unique_mismatches": _mismatches(theta, direction)}
 
 
 def _mismatches(theta, direction):
@@ -427,9 +432,7 @@ def _widened(optima, start):
     ``start`` (the text's optimum, inside the relaxed bounds), best first."""
     direction = int(start["direction"])
     theta, cost = _solve(_theta(start), direction, bounds=RELAXED_BOUNDS)
-    row = {**dict(zip(PARAMETERS, theta)), "direction": direction, "cost": cost,
-           "unique_mismatches": _mismatches(theta, direction)}
-    return pd.concat([pd.DataFrame([row]), optima], ignore_index=True).sort_values(
+    return pd.concat([pd.DataFrame([_fit_row(theta, direction, cost)]), optima], ignore_index=True).sort_values(
         "cost", kind="stable", ignore_index=True)
 
 
@@ -458,8 +461,7 @@ def improved_profiles(optima, rounds=5):
         direction = int(best["direction"])
         start = np.array([lowest[f"at_{p}"] for p in PARAMETERS])
         theta, cost = _solve(start, direction)
-        row = {**dict(zip(PARAMETERS, theta)), "direction": direction, "cost": cost,
-               "unique_mismatches": _mismatches(theta, direction)}
+        row = _fit_row(theta, direction, cost)
         optima = pd.concat([pd.DataFrame([row]), optima], ignore_index=True)
         optima = optima.sort_values("cost", kind="stable", ignore_index=True)
     return optima, profiles(optima.iloc[0])
