@@ -23,15 +23,19 @@ from .routes import DEFAULT_METHOD, get_route
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
 __all__ = ["REAL_TOLERANCE", "RESIDUAL_TOLERANCE", "BASE_POINT_TOLERANCE", "DUPLICATE_TOLERANCE",
-           "INFINITY_TOLERANCE", "solve_kernel", "kernel_layout", "cameras_from_points", "batch_cameras",
+           "INFINITY_TOLERANCE", "COLUMN_TOLERANCE", "solve_kernel", "kernel_layout", "cameras_from_points", "batch_cameras",
            "canonical_views", "reprojection_residuals", "invariants_of_points"]
 
 #: A root counts as real when its imaginary part is below this, relative to its modulus.
 REAL_TOLERANCE = 1e-8
 #: A root is a solution only when its cameras reproject the six input points within this
 #: fraction of the image scale (the largest absolute input coordinate of the problem): its
-#: backward error.  Generic problems stay far below it (``benchmarks/accuracy.py``).
-RESIDUAL_TOLERANCE = 1e-8
+#: backward error.  Generic problems stay far below it (``benchmarks/accuracy.py``); a solution
+#: beside a nearly degenerate camera (its columns near zero in one view) reprojects with its
+#: rounding amplified up to about 1e9 times, into 1e-8 to 1e-4; the tolerance lies where such
+#: solutions are rare, so that a verdict does not turn on the last bits of a root
+#: (``tests/test_certificates.py``), and far below the residuals of roots that are none.
+RESIDUAL_TOLERANCE = 1e-6
 #: A root this close (unit vectors, up to sign) to one of the quadrics' five base points -- the
 #: basis of P^3 and (1, 1, 1, 1), the images of points 1-5 -- is no solution: it puts point 6 on
 #: one of points 1-5.
@@ -42,6 +46,11 @@ DUPLICATE_TOLERANCE = 1e-6
 #: A root whose |T| (unit vector) is at most this is a point 6 at infinity in the frame of
 #: points 1-5 (in the plane of points 1, 2, 3): T is set to 0 and its invariants are infinite.
 INFINITY_TOLERANCE = 1e-13
+#: A camera column ``c_mm = u_m k - 1`` (Sec. V-A) at most this fraction of ``|u_m k| + 1`` (the
+#: size of the terms that cancel in it) vanishes: the root puts the camera's centre on reference
+#: point m, which the camera then does not image, so the root is no solution.  Exact zeros come
+#: out of the cancellation as anything up to about 1e-13, columns of solutions above 1e-9.
+COLUMN_TOLERANCE = 1e-11
 
 
 def _det2(x, y, a, b, c):
@@ -292,8 +301,8 @@ def reprojection_residuals(points, p5, p6, inverse, image):
     canonical images ``p5``, ``p6`` (3, V, ...), the Appendix's ``inverse`` ``A^-1``
     (3, 3, V, ...) and the input points ``image`` (6, 2, V, ...), Euclidean.  Points 1-3 are
     imaged by one column of the camera each, ``c_mm`` times a column of ``A^-1``, exact to
-    rounding unless ``c_mm`` vanishes (then inf); point 4 by ``A^-1 (1, 1, 1)``; points 5 and 6
-    by ``A^-1 (C X)``.  Complex roots give the modulus of the complex distance.
+    rounding unless ``c_mm`` vanishes (:data:`COLUMN_TOLERANCE`; then inf); point 4 by
+    ``A^-1 (1, 1, 1)``; points 5 and 6 by ``A^-1 (C X)``.  Complex roots give the modulus of the complex distance.
 
     Examples
     --------
@@ -318,7 +327,10 @@ def reprojection_residuals(points, p5, p6, inverse, image):
             _squared_image_distance(_apply(inverse, [diagonal[0] * X + T, diagonal[1] * Y + T,
                                                      diagonal[2] * Z + T]), image[5]))
         worst = np.maximum(worst, fourth)
-        worst[diagonal[0] * diagonal[1] * diagonal[2] == 0] = np.inf   # a vanishing column
+        vanishing = np.zeros(worst.shape, bool)
+        for c, u in zip(diagonal, (u5, v5, w5)):
+            vanishing |= np.abs(c) <= COLUMN_TOLERANCE * (np.abs(u * k) + 1)
+        worst[vanishing] = np.inf
         worst = np.sqrt(np.max(worst, axis=1))                         # over the views
     return np.where(np.isnan(worst), np.inf, worst)
 

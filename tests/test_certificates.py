@@ -172,3 +172,46 @@ def test_complex_roots_are_certified_too():
     solutions = solve_three_views(problem.views, return_complex=True)
     assert [s.is_real for s in solutions] == [True, False, False]
     assert max(s.residual for s in solutions) < 1e-9
+
+
+# Problems of the protocol search (figures/noise_readings.csv) whose certificate once turned on
+# the last bits of a root: on whole pixels, a root whose camera's column c_mm is zero but for the
+# rounding (a camera centre on a reference point); and a genuine root beside a nearly degenerate
+# camera, whose reprojection amplifies the root's rounding about 1e9 times.
+LAST_BIT_PROBLEMS = {
+    "camera centre on point 3, whole pixels": [
+        [[235.0, 248.0], [246.0, 273.0], [252.0, 248.0], [246.0, 258.0], [268.0, 262.0],
+         [257.0, 241.0]],
+        [[233.0, 246.0], [246.0, 272.0], [244.0, 247.0], [246.0, 257.0], [272.0, 263.0],
+         [259.0, 241.0]],
+        [[232.0, 245.0], [247.0, 271.0], [237.0, 246.0], [247.0, 257.0], [276.0, 264.0],
+         [261.0, 241.0]]],
+    "nearly degenerate camera": [
+        [[208.81901276000588, 230.34142404089442], [241.00689279202152, 285.4032439893046],
+         [212.89353525049438, 239.51400345341077], [239.1996752975041, 257.7812007724685],
+         [302.85723006408233, 276.3629047777411], [269.0472182138346, 224.94941040786546]],
+        [[208.51489358317883, 229.4073016264195], [242.01891609924547, 282.8667933511264],
+         [204.26169112713012, 235.36696749529924], [243.25969568135784, 255.35340101876344],
+         [309.23298645223787, 281.1583538134148], [273.37007205984156, 227.18838294444646]],
+        [[214.55958567531735, 223.5867786107636], [249.46602536312525, 281.4052925836576],
+         [193.28805354813875, 230.771322980446], [247.81804573472746, 254.045375927034],
+         [314.5844736723073, 286.9684689022908], [277.52390434893994, 227.50264866776075]]],
+}
+
+
+@pytest.mark.parametrize("name", LAST_BIT_PROBLEMS)
+def test_the_certificate_does_not_turn_on_the_last_bits_of_a_root(name):
+    """Each root's verdict (solution or not) is the same for the root and for the root moved by
+    a few units in its last place: another CPU's or BLAS's rounding cannot change a count."""
+    from sixpoint.kernel import kernel_layout, reprojection_residuals, solve_kernel
+    layout = kernel_layout(np.array(LAST_BIT_PROBLEMS[name])[None])
+    out = solve_kernel(layout, complex_roots=False)
+    rng = np.random.default_rng(0)
+    roots = out["points"].real[:, out["is_real"][:, 0]]                   # (4, R, 1)
+    verdicts = []
+    for _ in range(40):
+        moved = roots + rng.integers(-4, 5, roots.shape) * np.spacing(roots)
+        residual = reprojection_residuals(moved, out["p5"], out["p6"], out["inverse"],
+                                          layout[:, :2] / layout[:, 2:])
+        verdicts.append(residual[:, 0] <= RESIDUAL_TOLERANCE * out["scale"][0])
+    assert np.all(np.array(verdicts) == verdicts[0]), np.array(verdicts).sum(axis=0)
