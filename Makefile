@@ -19,7 +19,7 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 LONGEST_FIRST := notebooks/10_forensic_fit.ipynb notebooks/07_beyond_the_paper.ipynb \
                  notebooks/05_real_images.ipynb notebooks/08_noise_readings.ipynb
 
-.PHONY: setup reproduce test test-notebooks stress benchmark lock clean execute/%
+.PHONY: setup reproduce protocol-search test test-notebooks stress benchmark lock clean execute/%
 
 setup: $(STAMP)
 
@@ -37,13 +37,22 @@ $(STAMP): environment.txt pyproject.toml
 REAL_DATA_NOTEBOOKS := notebooks/05_real_images.ipynb notebooks/07_beyond_the_paper.ipynb
 RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS)),$(NOTEBOOKS))
 
-# The crossed search of the noise protocol (figures/noise_readings.csv, read by notebook 08)
-# first; then the notebooks, which write disjoint files under figures/, two at a time (2 cores).
+# The crossed search of the noise protocol (figures/noise_readings.csv and noise_confidence.csv)
+# and the notebooks, which write disjoint files under figures/, two at a time (2 cores); the
+# notebooks that read the search (08, 10) wait for it, the others run beside it.
+SEARCH_READERS := notebooks/08_noise_readings.ipynb notebooks/10_forensic_fit.ipynb
+
 reproduce: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
-	$(PY) -m sixpoint.study.simulated.protocol
-	$(MAKE) -j2 $(addprefix execute/,$(filter $(RUN_NOTEBOOKS),$(LONGEST_FIRST)) \
+	$(MAKE) -j2 REPRODUCING=1 $(addprefix execute/,$(filter $(RUN_NOTEBOOKS),$(LONGEST_FIRST)) \
 	  $(filter-out $(LONGEST_FIRST),$(RUN_NOTEBOOKS)))
+
+protocol-search: $(STAMP)
+	$(PY) -m sixpoint.study.simulated.protocol
+
+ifdef REPRODUCING
+$(addprefix execute/,$(SEARCH_READERS)): protocol-search
+endif
 
 execute/%.ipynb: $(STAMP)
 	cd $(dir $*) && $(CURDIR)/$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \

@@ -1,6 +1,7 @@
 """The forensic fit (rig and shared pattern fitted together) and the confidence set."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from sixpoint.study.simulated import forensic
@@ -72,18 +73,45 @@ def test_aliases_are_kept_once():
     assert "p_all" in table
 
 
-def test_the_confidence_set_uses_the_second_look_near_the_threshold():
+def test_the_confidence_set_uses_the_last_look_near_the_threshold():
+    """Every reading near the threshold after the first look has a later one, and the set takes
+    its p and its realisations from it: those in CONFIRM_RANGE on CONFIRM_DRAWS, those below it
+    within two standard errors on SECOND_DRAWS, or on CONFIRM_DRAWS when still near after it."""
+    conf = ps.confidence
     table = ps.load_search()
-    confirmed = ps.load_search(name=ps.confidence.CONFIDENCE_FILE)
+    confirmed = ps.load_search(name=conf.CONFIDENCE_FILE)
     members = ps.confidence_set(table, confirmed)
-    again = members[members["draws"] == ps.confidence.CONFIRM_DRAWS]
-    assert len(again) == len(ps.distinct_readings(confirmed))
     key = ["rig", *ps.FACTORS]
-    second = confirmed.set_index(key)["p_all"]
-    np.testing.assert_array_equal(again.set_index(key)["p_all"], second.loc[again.set_index(key).index])
-    low, high = ps.confidence.CONFIRM_RANGE
-    first = ps.distinct_readings(table)
-    assert len(again) == int(((first["p_all"] >= low) & (first["p_all"] <= high)).sum())
+    again = members.set_index(key).loc[confirmed.set_index(key).index]
+    np.testing.assert_array_equal(again["p_all"], confirmed["p_all"])
+    np.testing.assert_array_equal(again["draws"], confirmed["draws"])
+    first = ps.distinct_readings(table).set_index(key)["p_all"]
+    low, high = conf.CONFIRM_RANGE
+    near = ((first >= low) & (first <= high)) | ((first < low) & conf.borderline(first, 100))
+    assert set(first.index[near]) == set(confirmed.set_index(key).index)
+    in_range = first.loc[confirmed.set_index(key).index].between(low, high).to_numpy()
+    assert (confirmed["draws"][in_range] == conf.CONFIRM_DRAWS).all()
+    second = confirmed[confirmed["draws"] == conf.SECOND_DRAWS]
+    assert len(second) and not conf.borderline(second["p_all"], conf.SECOND_DRAWS).any()
+
+
+def test_a_reading_still_near_the_threshold_goes_on_to_the_last_look(monkeypatch):
+    """The looks in order, with the judge replaced by p-values given per look (the seed tells
+    the looks apart): clear on the first look -> no other; near below the range -> the second;
+    near after the second -> the last; in the range -> the last directly."""
+    conf = ps.confidence
+    p_by_look = {conf.SECOND_DRAWS: {"a": 0.01, "b": 0.04}, conf.CONFIRM_DRAWS: {"b": 0.06, "c": 0.2}}
+
+    def judged(pairs, rigs, draws, rng, workers, progress=None):
+        return pd.DataFrame([{"rig": rig, **reading.factors(), "p_all": p_by_look[draws][rig]}
+                             for rig, reading in pairs])
+
+    monkeypatch.setattr(conf, "_judged", judged)
+    first = pd.DataFrame([{"rig": rig, **ps.Reading().factors(), "p_all": p}
+                          for rig, p in (("a", 3 / 101), ("b", 3 / 101), ("c", 0.1), ("d", 1 / 101))])
+    looks = conf.confirm(first, {})
+    assert looks[["rig", "draws", "p_all"]].values.tolist() == [
+        ["a", conf.SECOND_DRAWS, 0.01], ["b", conf.CONFIRM_DRAWS, 0.06], ["c", conf.CONFIRM_DRAWS, 0.2]]
 
 
 def test_the_explorer_opens_on_the_sets_most_compatible_member():

@@ -18,8 +18,8 @@ __all__ = ["main"]
 def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.protocol [--draws N] [--out DIR]``: the full crossed
     search on every labelled rig, written to ``DIR/noise_readings.csv``, and the readings whose
-    ``p_all`` lies near the threshold judged again on 1000 realisations
-    (``DIR/noise_confidence.csv``, :mod:`.confidence`); ``make reproduce`` runs it before the
+    ``p_all`` lies near the threshold judged again on 300 and 1000 realisations
+    (``DIR/noise_confidence.csv``, :func:`.confidence.confirm`); ``make reproduce`` runs it before the
     notebooks, with a progress bar on standard error.
 
     Examples
@@ -47,7 +47,7 @@ def main(argv=None) -> int:
     (args.out / SEARCH_FILE).write_text(format_search(table))
     print(f"{len(table)} readings x rigs written to {args.out / SEARCH_FILE}")
     again = confirm(distinct_readings(table), load_rigs(), workers=args.workers,
-                    draws=max(args.draws, CONFIRM_DRAWS),
+                    draws=max(args.draws, CONFIRM_DRAWS), first_draws=args.draws,
                     progress=lambda groups: tqdm(groups, desc="near the threshold, again",
                                                  file=sys.stderr,
                                                  mininterval=0.1 if sys.stderr.isatty() else 10))

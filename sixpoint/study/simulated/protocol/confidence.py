@@ -9,8 +9,8 @@ is the smallest p of all eight fingerprints, calibrated by the same Monte Carlo
 +-k read as the width at image scale f is +-k/2 as the half-width at f/2, so the width and the
 image scale enter as one *amplitude* (the noise's sd relative to the image scale, in pixels of
 an image a 50 cm object fills), and aliased rows are kept once.  Rows whose p lies near the
-threshold are judged again on more realisations (:data:`CONFIRM_DRAWS`), and every p carries
-its Monte Carlo standard error.
+threshold are judged again on fresh realisations (:func:`confirm`), each look's verdict its
+own, and every p carries its Monte Carlo standard error.
 """
 
 from __future__ import annotations
@@ -21,16 +21,18 @@ import pandas as pd
 from .readings import FACTORS
 from .search import _judged, _reading_of
 
-__all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "CONFIDENCE_FILE", "amplitude",
-           "distinct_readings", "confirm", "confidence_set", "excluded_levels",
+__all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "SECOND_DRAWS", "CONFIDENCE_FILE",
+           "amplitude", "borderline", "distinct_readings", "confirm", "confidence_set", "excluded_levels",
            "set_summary"]
 
 ALPHA = 0.05
-#: Realisations of the second look, and the range of first-look p that earns one: from 4 of
-#: 100 realisations as extreme as the paper (a first look at 1-3 of 100 rejects; the
-#: borderline count of :func:`set_summary` says how many of those lie within two standard
-#: errors of the threshold) to 0.2.
+#: Realisations of the last look, and the range of first-look p that goes to it directly:
+#: from 4 of 100 realisations as extreme as the paper to 0.2.
 CONFIRM_DRAWS, CONFIRM_RANGE = 1000, (0.035, 0.2)
+#: Realisations of the intermediate look, for first-look p below the range but within two
+#: Monte Carlo standard errors of :data:`ALPHA` (3 of 100 as extreme as the paper); those
+#: still within two standard errors after it go on to :data:`CONFIRM_DRAWS`.
+SECOND_DRAWS = 300
 #: Where the search writes the rows judged again (beside ``noise_readings.csv``).
 CONFIDENCE_FILE = "noise_confidence.csv"
 _UNIT_SD = {"uniform": 1 / np.sqrt(3), "gaussian": 1.0, "signs": 1.0}
@@ -74,10 +76,26 @@ def distinct_readings(table: pd.DataFrame) -> pd.DataFrame:
     return kept.reset_index(drop=True)
 
 
+def borderline(p, draws, alpha=ALPHA):
+    """Whether Monte Carlo p-values ``p`` on ``draws`` realisations lie within two standard
+    errors, ``sqrt(p (1 - p) / (draws + 1))``, of ``alpha``.
+
+    Examples
+    --------
+    >>> borderline(np.array([2, 3, 10]) / 101, 100).tolist()    # 2 of 100 is clear, 3 is not
+    [False, True, True]
+    """
+    p = np.asarray(p, float)
+    return np.abs(p - alpha) <= 2 * np.sqrt(p * (1 - p) / (np.asarray(draws, float) + 1))
+
+
 def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers=1,
-            progress=None) -> pd.DataFrame:
-    """The rows whose first-look ``p_all`` lies in :data:`CONFIRM_RANGE`, judged again on
-    ``draws`` fresh realisations (seed ``rng``): the same columns, every p from the second look.
+            progress=None, first_draws=100, second_draws=SECOND_DRAWS) -> pd.DataFrame:
+    """The rows near the threshold judged again on fresh realisations, each look's verdict its
+    own: rows whose first-look ``p_all`` (on ``first_draws``) lies in :data:`CONFIRM_RANGE` on
+    ``draws`` (seed ``rng``); rows below the range but :func:`borderline` on ``second_draws``
+    (seed ``rng + 1``), and those of them still borderline on ``draws`` (seed ``rng``).
+    Returns each such row's last look, with its ``draws``.
 
     Examples
     --------
@@ -85,15 +103,39 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
     >>> from sixpoint.study.simulated.protocol import Reading, search
     >>> first = search({"in_view": load_rigs()["in_view"]}, [Reading()], draws=10).assign(p_all=0.1)
     >>> again = confirm(first, load_rigs(), draws=20)
-    >>> len(again), float(again.loc[0, "fill"])
-    (1, 1.0)
+    >>> len(again), float(again.loc[0, "fill"]), int(again.loc[0, "draws"])
+    (1, 1.0, 20)
     """
     low, high = CONFIRM_RANGE
-    rows = table[(table["p_all"] >= low) & (table["p_all"] <= high)]
-    pairs = [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
-    if not pairs:
-        return table.iloc[:0].copy()
-    return _judged(pairs, rigs, draws, rng, workers, progress=progress)
+    p = table["p_all"].to_numpy(float)
+    direct = (p >= low) & (p <= high)
+    below = (p < low) & borderline(p, first_draws)
+    looks = []
+    if below.any():
+        second = _judged(_pairs(table[below]), rigs, second_draws, rng + 1, workers,
+                         progress=progress).assign(draws=second_draws)
+        again = borderline(second["p_all"], second_draws)
+        looks.append(second[~again])
+        direct = direct | _rows_in(table, second[again])
+    if direct.any():
+        looks.append(_judged(_pairs(table[direct]), rigs, draws, rng, workers,
+                             progress=progress).assign(draws=draws))
+    if not looks:
+        return table.iloc[:0].assign(draws=pd.Series(dtype=int))
+    key = ["rig", *FACTORS]
+    out = pd.concat(looks, ignore_index=True)
+    order = pd.MultiIndex.from_frame(table[key]).get_indexer(pd.MultiIndex.from_frame(out[key]))
+    return out.iloc[np.argsort(order, kind="stable")].reset_index(drop=True)
+
+
+def _pairs(rows):
+    return [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
+
+
+def _rows_in(table, rows):
+    """Which rows of ``table`` (rig and factors) are among ``rows``."""
+    key = ["rig", *FACTORS]
+    return pd.MultiIndex.from_frame(table[key]).isin(pd.MultiIndex.from_frame(rows[key]))
 
 
 def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
@@ -115,11 +157,12 @@ def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
     out["draws"] = draws
     if confirmed is not None and len(confirmed):
         key = ["rig", *FACTORS]
-        again = confirmed.set_index(key)["p_all"]
+        again = confirmed.set_index(key)
         index = pd.MultiIndex.from_frame(out[key])
         found = index.isin(again.index)
-        out.loc[found, "p_all"] = again.reindex(index[found]).to_numpy()
-        out.loc[found, "draws"] = CONFIRM_DRAWS
+        out.loc[found, "p_all"] = again["p_all"].reindex(index[found]).to_numpy()
+        out.loc[found, "draws"] = (again["draws"].reindex(index[found]).to_numpy()
+                                   if "draws" in again else CONFIRM_DRAWS)
     p = out["p_all"].to_numpy(float)
     out["p_all_se"] = np.sqrt(p * (1 - p) / (out["draws"].to_numpy(float) + 1))
     out["member"] = out["p_all"] > alpha
@@ -161,6 +204,6 @@ def set_summary(members: pd.DataFrame, alpha=ALPHA) -> dict:
     >>> set_summary(s)
     {'tried': 3, 'members': 2, 'borderline': 1}
     """
-    borderline = np.abs(members["p_all"] - alpha) <= 2 * members["p_all_se"]
+    near = np.abs(members["p_all"] - alpha) <= 2 * members["p_all_se"]
     return {"tried": int(len(members)), "members": int(members["member"].sum()),
-            "borderline": int(borderline.sum())}
+            "borderline": int(near.sum())}
