@@ -22,8 +22,8 @@ from .readings import FACTORS
 from .search import _judged, _reading_of
 
 __all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "SECOND_DRAWS", "CONFIDENCE_FILE",
-           "amplitude", "borderline", "distinct_readings", "confirm", "confidence_set", "excluded_levels",
-           "set_summary"]
+           "amplitude", "borderline", "distinct_readings", "confirm", "confidence_set",
+           "excluded_levels", "set_summary"]
 
 ALPHA = 0.05
 #: Realisations of the last look, and the range of first-look p that goes to it directly:
@@ -96,6 +96,10 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
     ``draws`` (seed ``rng``); rows below the range but :func:`borderline` on ``second_draws``
     (seed ``rng + 1``), and those of them still borderline on ``draws`` (seed ``rng``).
     Returns each such row's last look, with its ``draws``.
+
+    A reading is judged on its last look.  Under the true reading each look's p is uniform, so
+    it is rejected with probability about 2/101 (a first look at 1-2 of 100) plus 0.05 times
+    the chance of a later look (about 0.18): near 0.03, and the set covers it with at least 95 %.
 
     Examples
     --------
