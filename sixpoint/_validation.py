@@ -111,15 +111,15 @@ def as_point_stack(value, name: str, dims: tuple[int, int], count: int | None = 
 def check_distinct(points: np.ndarray, name: str) -> None:
     """Raise if two homogeneous points of ``points`` (n, d) coincide (up to scale)."""
     unit = points / np.linalg.norm(points, axis=1, keepdims=True)
-    n = len(unit)
-    for a in range(n):
-        for b in range(a + 1, n):
-            # the points coincide when the 2 x d matrix [p_a; p_b] has rank one
-            cross = np.linalg.norm(np.outer(unit[a], unit[b]) - np.outer(unit[b], unit[a]))
-            if cross < RELATIVE_TOLERANCE ** 0.5 * 1e-2:
-                raise DegenerateConfigurationError(
-                    f"`{name}`: points {a + 1} and {b + 1} coincide"
-                )
+    # the points coincide when the 2 x d matrix [p_a; p_b] has rank one: every 2 x 2 minor
+    # p_a,i p_b,j - p_b,i p_a,j vanishes (all pairs at once; the first pair in order is named)
+    products = unit[:, None, :, None] * unit[None, :, None, :]           # (n, n, d, d)
+    cross = np.sqrt(np.sum((products - np.swapaxes(products, 2, 3)) ** 2, axis=(2, 3)))
+    a, b = np.triu_indices(len(unit), 1)
+    close = np.flatnonzero(cross[a, b] < RELATIVE_TOLERANCE ** 0.5 * 1e-2)
+    if len(close):
+        raise DegenerateConfigurationError(
+            f"`{name}`: points {a[close[0]] + 1} and {b[close[0]] + 1} coincide")
 
 
 def check_finite_points(points: np.ndarray, name: str) -> None:
