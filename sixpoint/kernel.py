@@ -23,8 +23,9 @@ from .routes import DEFAULT_METHOD, get_route
 from .routes.homogeneous_cubic import homogeneous_cubic_roots
 
 __all__ = ["REAL_TOLERANCE", "RESIDUAL_TOLERANCE", "BASE_POINT_TOLERANCE", "DUPLICATE_TOLERANCE",
-           "INFINITY_TOLERANCE", "COLUMN_TOLERANCE", "solve_kernel", "kernel_layout", "cameras_from_points", "batch_cameras",
-           "canonical_views", "reprojection_residuals", "invariants_of_points"]
+           "INFINITY_TOLERANCE", "COLUMN_TOLERANCE", "solve_kernel", "kernel_layout",
+           "cameras_from_points", "batch_cameras", "canonical_views", "reprojection_residuals",
+           "invariants_of_points"]
 
 #: A root counts as real when its imaginary part is below this, relative to its modulus.
 REAL_TOLERANCE = 1e-8
@@ -302,7 +303,8 @@ def reprojection_residuals(points, p5, p6, inverse, image):
     (3, 3, V, ...) and the input points ``image`` (6, 2, V, ...), Euclidean.  Points 1-3 are
     imaged by one column of the camera each, ``c_mm`` times a column of ``A^-1``, exact to
     rounding unless ``c_mm`` vanishes (:data:`COLUMN_TOLERANCE`; then inf); point 4 by
-    ``A^-1 (1, 1, 1)``; points 5 and 6 by ``A^-1 (C X)``.  Complex roots give the modulus of the complex distance.
+    ``A^-1 (1, 1, 1)``; points 5 and 6 by ``A^-1 (C X)``.  Complex roots give the modulus of
+    the complex distance.
 
     Examples
     --------

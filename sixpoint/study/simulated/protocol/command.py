@@ -19,8 +19,8 @@ def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.protocol [--draws N] [--out DIR]``: the full crossed
     search on every labelled rig, written to ``DIR/noise_readings.csv``, and the readings whose
     ``p_all`` lies near the threshold judged again on 300 and 1000 realisations
-    (``DIR/noise_confidence.csv``, :func:`.confidence.confirm`); ``make reproduce`` runs it before the
-    notebooks, with a progress bar on standard error.
+    (``DIR/noise_confidence.csv``, :func:`.confidence.confirm`); ``make reproduce`` runs it
+    before the notebooks that read it, with a progress bar on standard error.
 
     Examples
     --------

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from .readings import FACTORS
-from .search import _judged, _reading_of
+from .search import _judged, _pairs
 
 __all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "SECOND_DRAWS", "CONFIDENCE_FILE",
            "amplitude", "borderline", "distinct_readings", "confirm", "confidence_set",
@@ -36,6 +36,8 @@ SECOND_DRAWS = 300
 #: Where the search writes the rows judged again (beside ``noise_readings.csv``).
 CONFIDENCE_FILE = "noise_confidence.csv"
 _UNIT_SD = {"uniform": 1 / np.sqrt(3), "gaussian": 1.0, "signs": 1.0}
+#: What names a reading on a rig: the rig and a level of every factor.
+_KEY = ["rig", *FACTORS]
 
 
 def amplitude(table: pd.DataFrame) -> pd.Series:
@@ -86,7 +88,16 @@ def borderline(p, draws, alpha=ALPHA):
     [False, True, True]
     """
     p = np.asarray(p, float)
-    return np.abs(p - alpha) <= 2 * np.sqrt(p * (1 - p) / (np.asarray(draws, float) + 1))
+    return _within_two(p, _standard_error(p, draws), alpha)
+
+
+def _standard_error(p, draws):
+    """The Monte Carlo standard error of p-values ``p`` on ``draws`` realisations."""
+    return np.sqrt(p * (1 - p) / (np.asarray(draws, float) + 1))
+
+
+def _within_two(p, se, alpha):
+    return np.abs(p - alpha) <= 2 * se
 
 
 def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers=1,
@@ -126,20 +137,14 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
                              progress=progress).assign(draws=draws))
     if not looks:
         return table.iloc[:0].assign(draws=pd.Series(dtype=int))
-    key = ["rig", *FACTORS]
     out = pd.concat(looks, ignore_index=True)
-    order = pd.MultiIndex.from_frame(table[key]).get_indexer(pd.MultiIndex.from_frame(out[key]))
+    order = pd.MultiIndex.from_frame(table[_KEY]).get_indexer(pd.MultiIndex.from_frame(out[_KEY]))
     return out.iloc[np.argsort(order, kind="stable")].reset_index(drop=True)
-
-
-def _pairs(rows):
-    return [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
 
 
 def _rows_in(table, rows):
     """Which rows of ``table`` (rig and factors) are among ``rows``."""
-    key = ["rig", *FACTORS]
-    return pd.MultiIndex.from_frame(table[key]).isin(pd.MultiIndex.from_frame(rows[key]))
+    return pd.MultiIndex.from_frame(table[_KEY]).isin(pd.MultiIndex.from_frame(rows[_KEY]))
 
 
 def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
@@ -160,15 +165,14 @@ def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
     out = distinct_readings(table)
     out["draws"] = draws
     if confirmed is not None and len(confirmed):
-        key = ["rig", *FACTORS]
-        again = confirmed.set_index(key)
-        index = pd.MultiIndex.from_frame(out[key])
+        again = confirmed.set_index(_KEY)
+        index = pd.MultiIndex.from_frame(out[_KEY])
         found = index.isin(again.index)
         out.loc[found, "p_all"] = again["p_all"].reindex(index[found]).to_numpy()
         out.loc[found, "draws"] = (again["draws"].reindex(index[found]).to_numpy()
                                    if "draws" in again else CONFIRM_DRAWS)
     p = out["p_all"].to_numpy(float)
-    out["p_all_se"] = np.sqrt(p * (1 - p) / (out["draws"].to_numpy(float) + 1))
+    out["p_all_se"] = _standard_error(p, out["draws"].to_numpy(float))
     out["member"] = out["p_all"] > alpha
     return out
 
@@ -208,6 +212,6 @@ def set_summary(members: pd.DataFrame, alpha=ALPHA) -> dict:
     >>> set_summary(s)
     {'tried': 3, 'members': 2, 'borderline': 1}
     """
-    near = np.abs(members["p_all"] - alpha) <= 2 * members["p_all_se"]
+    near = _within_two(members["p_all"], members["p_all_se"], alpha)
     return {"tried": int(len(members)), "members": int(members["member"].sum()),
             "borderline": int(near.sum())}

@@ -117,6 +117,11 @@ def _reading_of(row) -> Reading:
     return Reading(*(row[f] for f in FACTORS))
 
 
+def _pairs(rows: pd.DataFrame) -> list:
+    """The (rig label, :class:`Reading`) of each row of a table of :func:`search`."""
+    return [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
+
+
 def validate(rows: pd.DataFrame, rigs: dict, draws=1000, rng=1, workers=1) -> pd.DataFrame:
     """The rows of :func:`search` tested again on ``draws`` fresh realisations (seed ``rng``,
     not the search's): every p, both sets' combined p and the magnitude ratio.
@@ -128,8 +133,7 @@ def validate(rows: pd.DataFrame, rigs: dict, draws=1000, rng=1, workers=1) -> pd
     >>> validate(rows, load_rigs(), draws=10)["p_validation"].between(0, 1).all()
     np.True_
     """
-    pairs = [(row["rig"], _reading_of(row)) for _, row in rows.iterrows()]
-    judged = _judged(pairs, rigs, draws, rng, workers)
+    judged = _judged(_pairs(rows), rigs, draws, rng, workers)
     for column in ("family", "tried"):
         if column in rows:
             judged[column] = rows[column].to_numpy()
