@@ -11,9 +11,10 @@ from sixpoint.robust.ransac import required_iterations
 from sixpoint.study.beyond.robust_studies import choose_by_fourth_view, choose_by_seventh_point
 from sixpoint.self_calibration import reference_calibration, self_calibrate
 from sixpoint.solve import closest_solution
-from sixpoint.simulation import random_problem
+from sixpoint.simulation import project, random_problem
 from sixpoint.study.beyond.two_view_study import opencv_seven_point
-from sixpoint.two_view import invariants_from_fundamental, seven_point_fundamental
+from sixpoint.two_view import (invariants_from_fundamental, invariants_from_fundamental_batch,
+                               seven_point_fundamental, seven_point_fundamental_batch)
 
 
 def noisy_problem(seed, n_points=40, noise=0.3, outliers=0):
@@ -204,6 +205,83 @@ class TestTwoView:
         found = [invariants_from_fundamental(F, *problem.views)
                  for F in seven_point_fundamental(*problem.views)]
         assert min(np.linalg.norm(f - truth) / np.linalg.norm(truth) for f in found) < 1e-7
+
+
+class TestTwoViewBatch:
+    """The batched two-view route against the scalar one, problem by problem."""
+
+    @staticmethod
+    def noisy_views(count, noise=0.5, seed=0):
+        rng = np.random.default_rng(seed)
+        views = np.stack([random_problem(rng=r, n_points=7, n_views=2).views
+                          for r in range(count)])
+        return views + rng.uniform(-noise, noise, views.shape)
+
+    def test_the_same_matrices_and_invariants_as_the_scalar_route(self):
+        views = self.noisy_views(200)
+        F, real = seven_point_fundamental_batch(views[:, 0], views[:, 1])
+        found = invariants_from_fundamental_batch(
+            F.reshape(-1, 3, 3), *(np.repeat(views[:, v], 3, axis=0) for v in (0, 1)))
+        found = found.reshape(-1, 3, 3)
+        raised = 0
+        for i, (x1, x2) in enumerate(views):
+            matrices = seven_point_fundamental(x1, x2)
+            assert real[i].sum() == len(matrices) and not real[i, len(matrices):].any(), i
+            assert np.isnan(F[i, len(matrices):]).all() and np.isnan(found[i, len(matrices):]).all()
+            for j, matrix in enumerate(matrices):
+                np.testing.assert_allclose(F[i, j], matrix, atol=1e-11)
+                try:
+                    scalar = invariants_from_fundamental(matrix, x1, x2)
+                except DegenerateConfigurationError:
+                    raised += 1
+                    assert np.isnan(found[i, j]).all(), (i, j)
+                    continue
+                # the triangulation of noisy matches is ill-conditioned: relative 1e-7
+                np.testing.assert_allclose(found[i, j], scalar, rtol=1e-7, atol=1e-7)
+        assert raised < 10
+
+    def test_a_view_whose_points_coincide_has_no_matrix_and_the_rest_are_solved(self):
+        views = self.noisy_views(3)
+        views[1, 1] = [100.0, 50.0]
+        with pytest.raises(DegenerateConfigurationError):
+            seven_point_fundamental(*views[1])
+        F, real = seven_point_fundamental_batch(views[:, 0], views[:, 1])
+        assert real.sum(axis=1)[1] == 0 and real[[0, 2]].any(axis=1).all()
+        found = invariants_from_fundamental_batch(F[:, 0], views[:, 0], views[:, 1])
+        assert np.isnan(found[1]).all() and np.isfinite(found[[0, 2]]).all()
+
+    def test_coplanar_basis_points_give_nan_where_the_scalar_route_raises(self):
+        problem = random_problem(rng=4, n_points=7, n_views=2)
+        points = problem.points.copy()
+        points[3] = points[0] + 0.3 * (points[1] - points[0]) + 0.6 * (points[2] - points[0])
+        views = project(problem.cameras, points)
+        F, real = seven_point_fundamental_batch(views[None, 0], views[None, 1])
+        raised = 0
+        for matrix in F[0, real[0]]:
+            try:
+                invariants_from_fundamental(matrix, *views)
+            except DegenerateConfigurationError as error:
+                assert "coplanar" in str(error)
+                raised += 1
+                assert np.isnan(invariants_from_fundamental_batch(matrix[None],
+                                                                  *views[:, None])).all()
+        assert raised >= 1          # the true matrix reconstructs points 1-4 on a plane
+
+    @pytest.mark.parametrize("x1, x2, message", [
+        (np.zeros((2, 6, 2)), np.zeros((2, 6, 2)), r"`x1` must have shape \(N, 7, 2\)"),
+        (np.zeros((2, 7, 2)), np.zeros((3, 7, 2)), "`x1` and `x2` must have the same shape"),
+        (np.full((1, 7, 2), np.nan), np.zeros((1, 7, 2)), "x1"),
+    ])
+    def test_bad_matches_name_the_argument(self, x1, x2, message):
+        with pytest.raises(ValueError, match=message):
+            seven_point_fundamental_batch(x1, x2)
+
+    def test_bad_shapes_of_the_invariants_name_the_argument(self):
+        with pytest.raises(ValueError, match="`F` must have shape"):
+            invariants_from_fundamental_batch(np.eye(3), np.zeros((1, 7, 2)), np.zeros((1, 7, 2)))
+        with pytest.raises(ValueError, match=r"`x2` must have shape \(1, n, 2\) with n >= 6"):
+            invariants_from_fundamental_batch(np.eye(3)[None], np.zeros((1, 7, 2)),
+                                              np.zeros((1, 5, 2)))
 
 
 class TestSelfCalibration:

@@ -10,7 +10,8 @@ from scipy.stats import binomtest
 from ..._validation import DegenerateConfigurationError
 from ...batch import solve_three_views_batch
 from ...simulation import project
-from ...two_view import invariants_from_fundamental, seven_point_fundamental
+from ...two_view import (invariants_from_fundamental, invariants_from_fundamental_batch,
+                         seven_point_fundamental_batch)
 from ..simulated.experiments import closest_in_batch, ground_truth, paper_points, verdict
 from ..simulated.rig import read_rig
 
@@ -28,6 +29,7 @@ def opencv_seven_point(x1, x2) -> list[np.ndarray]:
     --------
     >>> from sixpoint.simulation import random_problem
     >>> problem = random_problem(rng=0, n_points=7, n_views=2)
+    >>> from sixpoint.two_view import seven_point_fundamental
     >>> len(opencv_seven_point(*problem.views)) == len(seven_point_fundamental(*problem.views))
     True
     """
@@ -44,6 +46,19 @@ def _closest(candidates, truth):
     if not candidates:
         return np.full(3, np.nan)
     return min(candidates, key=lambda v: np.linalg.norm(v - truth))
+
+
+def _two_view_closest(noisy, truth):
+    """The two-view route's invariants closest to ``truth`` for each of N problems (N, 2, 7, 2),
+    every problem at once (:func:`sixpoint.two_view.seven_point_fundamental_batch`); NaN where
+    no fundamental matrix gives invariants."""
+    x1, x2 = noisy[:, 0], noisy[:, 1]
+    F, _ = seven_point_fundamental_batch(x1, x2)
+    found = invariants_from_fundamental_batch(F.reshape(-1, 3, 3), np.repeat(x1, 3, axis=0),
+                                              np.repeat(x2, 3, axis=0)).reshape(len(noisy), 3, 3)
+    distance = np.nan_to_num(np.linalg.norm(found - truth, axis=2), nan=np.inf)
+    closest = found[np.arange(len(noisy)), np.argmin(distance, axis=1)]
+    return np.where(np.isinf(distance.min(axis=1))[:, None], np.nan, closest)
 
 
 def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rng=0):
@@ -131,26 +146,21 @@ def _level_record(noise, noisy, peer=True):
     truth = ground_truth()
     draws = len(noisy)
     three, _ = closest_in_batch(solve_three_views_batch(noisy[:, :, :6]), truth)
-    two_numpy, two_cv, differences = [], [], []
-    for d in range(draws):
+    two_numpy = _two_view_closest(noisy[:, :2], truth)
+    two_cv, differences = [], []
+    for d in range(draws if peer else 0):
         x1, x2 = noisy[d, 0], noisy[d, 1]
-        routes = [(seven_point_fundamental(x1, x2), two_numpy)]
-        if peer:
-            routes.append((opencv_seven_point(x1, x2), two_cv))
-        for Fs, out in routes:
-            candidates = []
-            for F in Fs:
-                try:
-                    candidates.append(invariants_from_fundamental(F, x1, x2))
-                except DegenerateConfigurationError:
-                    pass
-            out.append(_closest(candidates, truth))
-        if peer:
-            differences.append(np.linalg.norm(two_numpy[-1] - two_cv[-1])
-                               / np.linalg.norm(truth))
+        candidates = []
+        for F in opencv_seven_point(x1, x2):
+            try:
+                candidates.append(invariants_from_fundamental(F, x1, x2))
+            except DegenerateConfigurationError:
+                pass
+        two_cv.append(_closest(candidates, truth))
+        differences.append(np.linalg.norm(two_numpy[d] - two_cv[-1]) / np.linalg.norm(truth))
     record = {"noise": noise}
     errors = {}
-    routes = [("three_views", three), ("two_views_numpy", np.array(two_numpy))]
+    routes = [("three_views", three), ("two_views_numpy", two_numpy)]
     if peer:
         routes.append(("two_views_opencv", np.array(two_cv)))
     for name, values in routes:
