@@ -51,3 +51,42 @@ def test_a_printed_state_never_drawn_gets_the_floor(best):
 def test_a_negative_size_is_refused(best):
     with pytest.raises(ValueError, match="`s`"):
         mixed.simulate(best, -0.1)
+
+
+# The mixed model fitted jointly (rig, pattern and s by the model's likelihood)
+
+from sixpoint.study.simulated import mixed_joint  # noqa: E402
+
+
+def test_the_committed_joint_fit_reproduces_its_likelihood():
+    """The stored optimum's likelihood, recomputed on the search's realisations: the code and
+    the committed fit have not drifted apart."""
+    row = mixed_joint.load_joint().iloc[0]
+    draws = mixed_joint.json.loads(mixed_joint.JOINT_FILE.read_text())["settings"]["draws"]
+    again = mixed_joint.loglik(forensic._x(row), row["s"], int(row["direction"]), draws=draws)
+    assert again["total"] == pytest.approx(row["loglik"], abs=1e-6)
+
+
+def test_the_joint_fit_returns_the_best_point_it_evaluated(best):
+    """Powell's method stopped on its budget can return a point worse than one it evaluated;
+    the fit returns the best, never below its start."""
+    row = mixed_joint.joint_fit(best, 0.0422, max_evaluations=40, draws=200)
+    again = mixed_joint.loglik(forensic._x(row), row["s"], int(row["direction"]), draws=200)
+    assert row["loglik"] >= row["start_loglik"]
+    assert again["total"] == pytest.approx(row["loglik"], abs=1e-9)
+
+
+def test_the_likelihood_refuses_a_size_that_is_not_positive(best):
+    with pytest.raises(ValueError, match="`s`"):
+        mixed_joint.loglik(forensic._x(best), 0.0, int(best["direction"]), draws=10)
+
+
+def test_no_size_left_gives_empty_held_out_frames(monkeypatch):
+    """Where the calibrated test rejects every size, nothing is held out under the set."""
+    import pandas as pd
+
+    rejected = pd.DataFrame({"s": [0.01, 0.1], "p_values": 0.001, "p_magnitude": 0.001,
+                             "p_all": 0.001, "magnitude_ratio": 1.0})
+    monkeypatch.setattr(mixed_joint, "goodness_of_fit", lambda joint, draws: rejected)
+    out = mixed_joint.judge(mixed_joint.load_joint().iloc[0])
+    assert out["sizes"]["members"] == [] and out["bands"].empty and out["verdicts"].empty

@@ -22,8 +22,9 @@ What the model predicts for the entries the fit never saw (Table V, Table II's t
 root counts, every asterisk) is then a Monte Carlo band under each s of the set, and each
 printed value gets its two-sided p and a verdict on the set (:func:`held_out_on_the_set`).
 
-The rig and the pattern are not re-fitted under the new model: the likelihood and the test are
-conditional on them, so the model's fit is a lower bound on what it can reach.
+Here the rig and the pattern are the shared fit's: the likelihood and the test are conditional on
+them.  :mod:`.mixed_joint` fits them together with s by the same likelihood, and judges the
+result with these functions.
 """
 
 from __future__ import annotations
