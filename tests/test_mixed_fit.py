@@ -90,3 +90,22 @@ def test_no_size_left_gives_empty_held_out_frames(monkeypatch):
     monkeypatch.setattr(mixed_joint, "goodness_of_fit", lambda joint, draws: rejected)
     out = mixed_joint.judge(mixed_joint.load_joint().iloc[0])
     assert out["sizes"]["members"] == [] and out["bands"].empty and out["verdicts"].empty
+
+
+def test_the_committed_profile_holds_its_sizes_and_reproduces_its_likelihoods():
+    """Each profile point sits at its size, below the run it profiles, and its likelihood is the
+    code's on the search's realisations."""
+    run = mixed_joint.load_joint().iloc[0]
+    profile = mixed_joint.load_profile()
+    sizes = mixed_joint.json.loads(mixed_joint.JOINT_FILE.read_text())["settings"]["profile_sizes"]
+    assert profile["s"].tolist() == sizes
+    assert (profile["loglik"] < run["loglik"]).all()
+    for _, point in profile.iterrows():
+        again = mixed_joint.loglik(forensic._x(point), point["s"], int(point["direction"]))
+        assert again["total"] == pytest.approx(point["loglik"], abs=1e-6)
+
+
+def test_holding_s_fits_the_rig_and_the_pattern_only(best):
+    row = mixed_joint.joint_fit(best, 0.05, max_evaluations=30, draws=100, hold_s=True)
+    assert row["s"] == pytest.approx(0.05, rel=1e-12)
+    assert not np.allclose(forensic._x(row), forensic._x(best))

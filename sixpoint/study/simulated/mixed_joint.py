@@ -42,7 +42,8 @@ from .mixed_fit import (LIKELIHOOD_DRAWS, TEST_DRAWS, goodness_of_fit, held_out_
                         synthetic_loglik)
 
 __all__ = ["JOINT_FILE", "FIT_RNG", "CHECK_RNG", "S_BOUNDS", "JOINT_SETTINGS", "SEARCH_SCALES", "loglik",
-           "joint_fit", "write_joint", "load_joint", "compare", "parameters_moved", "judge", "summary", "main"]
+           "joint_fit", "write_joint", "load_joint", "compare", "parameters_moved", "judge", "summary", "s_profile", "load_profile",
+           "profile_verdicts", "main"]
 
 #: Where :func:`write_joint` keeps the joint fit.
 JOINT_FILE = DATA_DIR / "rig" / "mixed_fit.json"
@@ -55,8 +56,10 @@ CHECK_RNG = 7
 S_BOUNDS = (1e-3, 1.0)
 #: The search: Powell's method from the shared fit (its best ``starts`` optima under the text's
 #: bounds), each with the s of largest likelihood on the grid, at most ``max_evaluations``
-#: likelihoods each.
-JOINT_SETTINGS = {"starts": 3, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAWS}
+#: likelihoods each; then the best run's rig and pattern fitted again with s held at each of
+#: ``profile_sizes``, sizes the calibrated test of the fitted values allows.
+JOINT_SETTINGS = {"starts": 3, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAWS,
+                  "profile_sizes": (0.0562, 0.1)}
 
 
 def _fitted(theta, pattern, direction, s, z):
@@ -120,7 +123,7 @@ def _bounds():
 
 
 def joint_fit(start, s0, max_evaluations=3000, draws=LIKELIHOOD_DRAWS, rng=FIT_RNG,
-              progress=None) -> pd.Series:
+              progress=None, hold_s=False) -> pd.Series:
     """The rig, the pattern and s maximising :func:`loglik` from ``start`` (a row of
     :func:`.forensic.load_fit`) and size ``s0``, by Powell's method within the text's bounds
     (:data:`.forensic.TEXT_BOUNDS`, the pattern within +-100 px, s within :data:`S_BOUNDS`), on
@@ -131,7 +134,8 @@ def joint_fit(start, s0, max_evaluations=3000, draws=LIKELIHOOD_DRAWS, rng=FIT_R
     stopped on ``max_evaluations``) and ``gain_last_fifth`` (how much the likelihood rose in the
     last fifth of the evaluations: a search stopped on its budget that still climbs has not
     converged); ``progress`` receives the number of evaluations and the best total so far after
-    each evaluation.
+    each evaluation.  With ``hold_s`` the size stays at ``s0`` and only the rig and the pattern
+    are fitted (a point of the likelihood's profile in s).
 
     Examples
     --------
@@ -147,8 +151,11 @@ def joint_fit(start, s0, max_evaluations=3000, draws=LIKELIHOOD_DRAWS, rng=FIT_R
     # the best point evaluated, whatever the search returns when it stops on its budget
     best = {"value": -np.inf, "y": y0, "calls": 0, "history": []}
 
+    free = np.arange(len(y0)) < (len(y0) - 1 if hold_s else len(y0))
+
     def objective(u):
-        wanted = y0 + SEARCH_SCALES * u
+        wanted = y0.copy()
+        wanted[free] += SEARCH_SCALES[free] * u
         y = np.clip(wanted, low, high)
         value = loglik(y[:-1], 10 ** y[-1], direction, z=z)["total"]
         best["calls"] += 1
@@ -157,11 +164,11 @@ def joint_fit(start, s0, max_evaluations=3000, draws=LIKELIHOOD_DRAWS, rng=FIT_R
             best["history"].append((best["calls"], value))
         if progress is not None:
             progress(best["calls"], best["value"])
-        excess = np.sum(((wanted - y) / SEARCH_SCALES) ** 2)
+        excess = np.sum(((wanted - y) / SEARCH_SCALES)[free] ** 2)
         return (-value if np.isfinite(value) else 1e12) + _OUTSIDE * excess
 
-    start_value = -objective(np.zeros_like(y0))
-    solution = minimize(objective, np.zeros_like(y0), method="Powell",
+    start_value = -objective(np.zeros(free.sum()))
+    solution = minimize(objective, np.zeros(free.sum()), method="Powell",
                         options={"maxfev": max_evaluations, "xtol": 1e-3, "ftol": 1e-7})
     y = best["y"]
     four_fifths = max([v for n, v in best["history"] if n <= 0.8 * best["calls"]],
@@ -172,10 +179,32 @@ def joint_fit(start, s0, max_evaluations=3000, draws=LIKELIHOOD_DRAWS, rng=FIT_R
                           evaluations=int(best["calls"]), status=int(solution.status)))
 
 
+def s_profile(run, sizes=JOINT_SETTINGS["profile_sizes"], max_evaluations=3000,
+              draws=LIKELIHOOD_DRAWS, progress=None, report=None) -> pd.DataFrame:
+    """The likelihood's profile in s about a joint fit ``run``: at each size of ``sizes`` the
+    rig and the pattern fitted again from the run's with s held (:func:`joint_fit`'s
+    ``hold_s``), one row per size as :func:`joint_fit` returns them; ``progress`` is
+    :func:`joint_fit`'s, ``report`` receives each row.
+
+    Examples
+    --------
+    >>> table = s_profile(load_joint().iloc[0], sizes=(0.1,), max_evaluations=5, draws=100)
+    >>> table["s"].tolist(), bool(table["loglik"].iloc[0] >= table["start_loglik"].iloc[0])
+    ([0.1], True)
+    """
+    rows = []
+    for s in sizes:
+        rows.append(joint_fit(run, s, max_evaluations, draws, progress=progress, hold_s=True))
+        if report is not None:
+            report(rows[-1])
+    return pd.DataFrame(rows).reset_index(drop=True)
+
+
 def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step=None):
     """Run :func:`joint_fit` from each of the shared fit's best ``starts`` optima (the s of
-    largest likelihood on :data:`.mixed_fit.S_GRID` at each), and write every run, best first,
-    with the settings to ``data/rig/mixed_fit.json``.  ``progress`` wraps the starts,
+    largest likelihood on :data:`.mixed_fit.S_GRID` at each), then :func:`s_profile` of the
+    best run at ``profile_sizes``, and write every run, best first, the profile and the
+    settings to ``data/rig/mixed_fit.json``.  ``progress`` wraps the starts,
     ``report`` receives each run's row, ``step`` is :func:`joint_fit`'s ``progress``.
 
     Examples
@@ -198,11 +227,56 @@ def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step
         if report is not None:
             report(row)
     table = pd.DataFrame(rows).sort_values("loglik", ascending=False, ignore_index=True)
-    records = [{k: (v if isinstance(v, list) else int(v) if k in ("direction", "evaluations",
-                                                                   "status") else float(v))
-                for k, v in row.items() if k != "cost"} for _, row in table.iterrows()]
+    profile = s_profile(table.iloc[0], settings["profile_sizes"], settings["max_evaluations"],
+                        settings["draws"], progress=step, report=report)
     pathlib.Path(path).write_text(json.dumps({"settings": settings, "fit_rng": FIT_RNG,
-                                              "runs": records}, indent=1) + "\n")
+                                              "runs": _records(table),
+                                              "profile": _records(profile)}, indent=1) + "\n")
+
+
+def _records(table):
+    return [{k: (v if isinstance(v, list) else int(v) if k in ("direction", "evaluations",
+                                                                "status") else float(v))
+             for k, v in row.items() if k != "cost"} for _, row in table.iterrows()]
+
+
+def load_profile(path=JOINT_FILE) -> pd.DataFrame:
+    """The committed :func:`s_profile` of the best run (rows as :func:`load_joint`'s).
+
+    Examples
+    --------
+    >>> load_profile()["s"].tolist()
+    [0.0562, 0.1]
+    """
+    return pd.DataFrame.from_records(json.loads(pathlib.Path(path).read_text())["profile"])
+
+
+def profile_verdicts(profile, run, draws=TEST_DRAWS) -> pd.DataFrame:
+    """Each point of the profile (:func:`load_profile`) beside the run it profiles: its s, its
+    likelihood and how far below the run's it lies, how far below it the run's own rig and
+    pattern lie at that s (on the search's realisations), the calibrated p of the fitted values at
+    that s (:func:`.mixed_fit.goodness_of_fit`) and the held-out entries' combined p
+    (:func:`.mixed_fit.held_out_on_the_set`).
+
+    Examples
+    --------
+    >>> table = profile_verdicts(load_profile().iloc[:1], load_joint().iloc[0], draws=20)
+    >>> table.columns.tolist()[:3]
+    ['s', 'loglik', 'below the run']
+    """
+    rows = []
+    for _, point in pd.concat([run.to_frame().T, profile], ignore_index=True).iterrows():
+        s = float(point["s"])
+        fitted = goodness_of_fit(point, grid=(s,), draws=draws).iloc[0]
+        combined = held_out_on_the_set(point, [s], draws=draws)[1].iloc[0]
+        held = loglik(_x(run), s, int(run["direction"]), LIKELIHOOD_DRAWS, FIT_RNG)["total"]
+        rows.append({"s": s, "loglik": float(point["loglik"]),
+                     "below the run": float(run["loglik"] - point["loglik"]),
+                     "below the run, its rig and pattern held": float(run["loglik"] - held),
+                     "fitted values p": float(fitted["p_all"]),
+                     "held-out p": float(combined["p_held_out"]),
+                     "held out compatible": bool(combined["compatible"])})
+    return pd.DataFrame.from_records(rows)
 
 
 def load_joint(path=JOINT_FILE) -> pd.DataFrame:
@@ -336,7 +410,8 @@ def summary(runs, judged) -> pd.DataFrame:
 
 def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.mixed_joint [--starts K] [--evaluations N]``: the
-    joint fit, written to ``data/rig/mixed_fit.json`` (about 25 minutes on one core).
+    joint fit and its profile in s, written to ``data/rig/mixed_fit.json`` (about 40 minutes on
+    one core).
 
     Examples
     --------
@@ -354,7 +429,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.starts < 1 or args.evaluations < 1:
         raise SystemExit("--starts and --evaluations must be at least 1")
-    bar = tqdm(total=args.evaluations * args.starts, desc="likelihoods", file=sys.stderr)
+    runs = args.starts + len(JOINT_SETTINGS["profile_sizes"])
+    bar = tqdm(total=args.evaluations * runs, desc="likelihoods", file=sys.stderr)
     done = {"before": 0}
 
     def step(calls, best):
