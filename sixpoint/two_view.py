@@ -85,15 +85,16 @@ def _matches(value, name, count):
 
 
 def _similarities(points):
-    """:func:`~sixpoint.collineations.normalizing_similarity` of N point sets (N, n, 2) at once:
-    (N, 3, 3), NaN where every point of a set coincides."""
+    """:func:`~sixpoint.collineations.normalizing_similarity` of N sets of finite points
+    (N, n, d) at once: (N, d + 1, d + 1), NaN where every point of a set coincides."""
+    n, d = len(points), points.shape[2]
     centroid = points.mean(axis=1)
     spread = np.mean(np.linalg.norm(points - centroid[:, None], axis=2), axis=1)
     spread = np.where(spread == 0, np.nan, spread)
-    similarity = np.zeros((len(points), 3, 3))
-    similarity[:, 0, 0] = similarity[:, 1, 1] = 1 / spread
-    similarity[:, :2, 2] = -centroid / spread[:, None]
-    similarity[:, 2, 2] = 1
+    similarity = np.zeros((n, d + 1, d + 1))
+    similarity[:, np.arange(d), np.arange(d)] = 1 / spread[:, None]
+    similarity[:, :d, d] = -centroid / spread[:, None]
+    similarity[:, d, d] = 1
     return similarity
 
 
@@ -194,13 +195,7 @@ def _space_invariants(points):
     """``(alpha, beta, gamma)`` (N, 3) of N sets of six homogeneous points (N, 6, 4) by the
     Appendix's collineation, as :func:`~sixpoint.invariants.space_invariants`; NaN where four
     of points 1-5 are coplanar or point 6 lies at infinity in the canonical frame."""
-    euclid = points[..., :3] / points[..., 3:]
-    centroid = euclid[:, :5].mean(axis=1)
-    spread = np.mean(np.linalg.norm(euclid[:, :5] - centroid[:, None], axis=2), axis=1)
-    similarity = np.zeros((len(points), 4, 4))
-    similarity[:, [0, 1, 2], [0, 1, 2]] = 1 / spread[:, None]
-    similarity[:, :3, 3] = -centroid / spread[:, None]
-    similarity[:, 3, 3] = 1
+    similarity = _similarities(points[:, :5, :3] / points[:, :5, 3:])
     q = points[:, :5] @ np.swapaxes(similarity, 1, 2)
     q = q / np.linalg.norm(q, axis=2, keepdims=True)
 

@@ -236,6 +236,11 @@ def _overflow(views):
     return np.nan_to_num(np.sqrt(np.sum(outside ** 2, axis=(-2, -1))), nan=_IMAGE_PX)
 
 
+def _in_image(views):
+    """The in-image terms of :func:`residuals` (..., 9): each view's overflow, weighted."""
+    return _IN_IMAGE_WEIGHT * _overflow(views) / _IMAGE_PX
+
+
 def residuals(x, direction=1) -> np.ndarray:
     """The residuals (..., 60) of parameters ``x`` (..., 22) -- the rig (:data:`PARAMETERS`) then
     the pattern's 12 pixel offsets (points 1-6, x and y): 51 of the fitted entries (computed
@@ -256,8 +261,7 @@ def residuals(x, direction=1) -> np.ndarray:
     result = solve_three_views_batch(problems.reshape((-1, 3, 6, 2)))
     closest = result.closest(ground_truth()).reshape(shape + (3,))
     entries = np.nan_to_num((closest - printed_fitted()) / _UNIT, nan=_MISSING)
-    return np.concatenate([entries.reshape(shape[:-1] + (-1,)),
-                           _IN_IMAGE_WEIGHT * _overflow(views) / _IMAGE_PX], axis=-1)
+    return np.concatenate([entries.reshape(shape[:-1] + (-1,)), _in_image(views)], axis=-1)
 
 
 def _jacobian(x, direction, step=1e-6):

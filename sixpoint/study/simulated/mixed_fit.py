@@ -76,17 +76,28 @@ def simulate(best, s, draws=LIKELIHOOD_DRAWS, rng=0, workers=1) -> dict:
         raise ValueError(f"`draws` must be at least 1, got {draws}")
     theta, pattern = _split(_x(best))
     views = exact_views(theta, int(best["direction"]))
-    z = np.random.default_rng(rng).standard_normal((draws, 9, 6, 2))
-    offsets = pattern + s * z                                           # (draws, 9, 6, 2)
-    rows = _fitted_list() + _held_out_list()
-    problems = np.stack([views[[v - 1 for v in t]] + k * offsets[:, [v - 1 for v in t]]
-                         for _, _, t, k in rows], axis=1)               # (draws, R, 3, 6, 2)
-    result = solve_three_views_batch(problems.reshape((-1, 3, 6, 2)), workers=workers)
-    closest = result.closest(ground_truth()).reshape((draws, len(rows), 3))
-    counts = result.counts.reshape((draws, len(rows)))
+    closest, counts = _solved(views, pattern, s, _realisations(draws, rng),
+                              _fitted_list() + _held_out_list(), workers)
     f = len(_fitted_list())
     return {"fitted": closest[:, :f], "held_out": closest[:, f:],
             "fitted_counts": counts[:, :f], "held_out_counts": counts[:, f:]}
+
+
+def _realisations(draws, rng):
+    """The independent part's unit draws Z (draws, 9, 6, 2) of seed ``rng``."""
+    return np.random.default_rng(rng).standard_normal((draws, 9, 6, 2))
+
+
+def _solved(views, pattern, s, z, rows, workers=1):
+    """The problems ``rows`` ((table, row, triplet, k)) under the mixed model, exact views
+    (9, 6, 2) plus k (pattern + s z) for each realisation of ``z`` (draws, 9, 6, 2): their
+    closest solutions (draws, R, 3) and root counts (draws, R)."""
+    offsets = pattern + s * z                                           # (draws, 9, 6, 2)
+    problems = np.stack([views[[v - 1 for v in t]] + k * offsets[:, [v - 1 for v in t]]
+                         for _, _, t, k in rows], axis=1)               # (draws, R, 3, 6, 2)
+    result = solve_three_views_batch(problems.reshape((-1, 3, 6, 2)), workers=workers)
+    return (result.closest(ground_truth()).reshape((len(z), len(rows), 3)),
+            result.counts.reshape((len(z), len(rows))))
 
 
 def summary_scale(values):

@@ -32,18 +32,16 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
 
-from ...batch import solve_three_views_batch
-from ..paper_tables import DATA_DIR, ground_truth
-from .forensic import (_HIGH, _IMAGE_PX, _IN_IMAGE_WEIGHT, _LOW, _PATTERN_BOUND, PARAMETERS,
-                       _fitted_list, _overflow, _row, _split, _x, exact_views,
-                       load_fit, printed_fitted)
-from .mixed_fit import (LIKELIHOOD_DRAWS, TEST_DRAWS, goodness_of_fit, held_out_on_the_set,
-                        likelihood_profile, set_verdicts, size_set, summary_scale,
-                        synthetic_loglik)
+from ..paper_tables import DATA_DIR
+from .forensic import (_HIGH, _LOW, _PATTERN_BOUND, PARAMETERS, _fitted_list, _in_image,
+                       _overflow, _row, _split, _x, exact_views, load_fit, printed_fitted)
+from .mixed_fit import (LIKELIHOOD_DRAWS, TEST_DRAWS, _realisations, _solved, goodness_of_fit,
+                        held_out_on_the_set, likelihood_profile, set_verdicts, size_set,
+                        summary_scale, synthetic_loglik)
 
-__all__ = ["JOINT_FILE", "FIT_RNG", "CHECK_RNG", "S_BOUNDS", "JOINT_SETTINGS", "SEARCH_SCALES", "loglik",
-           "joint_fit", "write_joint", "load_joint", "compare", "parameters_moved", "judge", "summary", "s_profile", "load_profile",
-           "profile_verdicts", "main"]
+__all__ = ["JOINT_FILE", "FIT_RNG", "CHECK_RNG", "S_BOUNDS", "JOINT_SETTINGS", "SEARCH_SCALES",
+           "loglik", "joint_fit", "s_profile", "write_joint", "load_joint", "load_profile",
+           "compare", "parameters_moved", "judge", "summary", "profile_verdicts", "main"]
 
 #: Where :func:`write_joint` keeps the joint fit.
 JOINT_FILE = DATA_DIR / "rig" / "mixed_fit.json"
@@ -62,18 +60,6 @@ JOINT_SETTINGS = {"starts": 3, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAW
                   "profile_sizes": (0.0562, 0.1)}
 
 
-def _fitted(theta, pattern, direction, s, z):
-    """The closest solutions (draws, 17, 3) of the fitted problems under the mixed model, the
-    realisations ``z`` (draws, 9, 6, 2)."""
-    views = exact_views(theta, direction)
-    rows = _fitted_list()
-    offsets = pattern + s * z                                            # (draws, 9, 6, 2)
-    problems = np.stack([views[[v - 1 for v in t]] + k * offsets[:, [v - 1 for v in t]]
-                         for _, _, t, k in rows], axis=1)
-    result = solve_three_views_batch(problems.reshape((-1, 3, 6, 2)))
-    return result.closest(ground_truth()).reshape((len(z), len(rows), 3))
-
-
 #: The search's unit along each parameter: 0.2 cm or degree for the rig, 0.05 px for the
 #: pattern, 0.01 in log10 s -- about where the likelihood falls by one from the shared fit --
 #: so that each line search of Powell's method starts at the scale of the likelihood's peak.
@@ -81,10 +67,6 @@ SEARCH_SCALES = np.r_[np.full(10, 0.2), np.full(12, 0.05), 0.01]
 #: Outside the bounds the parameters are clipped to them and the excess penalised, by this much
 #: per squared search unit: the line searches stay continuous.
 _OUTSIDE = 100.0
-
-
-def _realisations(draws, rng):
-    return np.random.default_rng(rng).standard_normal((draws, 9, 6, 2))
 
 
 def loglik(x, s, direction, draws=LIKELIHOOD_DRAWS, rng=FIT_RNG, z=None) -> dict:
@@ -105,15 +87,16 @@ def loglik(x, s, direction, draws=LIKELIHOOD_DRAWS, rng=FIT_RNG, z=None) -> dict
     if not s > 0:
         raise ValueError(f"`s` must be positive, got {s}")
     theta, pattern = _split(x)
+    views = exact_views(theta, direction)
     z = _realisations(draws, rng) if z is None else z
-    sample = summary_scale(_fitted(theta, pattern, direction, s, z)).reshape(len(z), -1)
-    complete = float(np.mean(~np.isnan(sample).any(axis=1)))
+    closest, _ = _solved(views, pattern, s, z, _fitted_list())
+    sample = summary_scale(closest).reshape(len(z), -1)
+    share = float(np.mean(~np.isnan(sample).any(axis=1)))
+    complete = float(np.log(share)) if share > 0 else float("-inf")
     synthetic = synthetic_loglik(sample, summary_scale(printed_fitted()).ravel())
-    overflow = float(0.5 * np.sum((_IN_IMAGE_WEIGHT * _overflow(exact_views(theta, direction))
-                                   / _IMAGE_PX) ** 2))
-    total = synthetic + (np.log(complete) if complete > 0 else -np.inf) - overflow
-    return {"synthetic": synthetic, "complete": float(np.log(complete)) if complete > 0
-            else float("-inf"), "overflow": overflow, "total": float(total)}
+    overflow = float(0.5 * np.sum(_in_image(views) ** 2))
+    return {"synthetic": synthetic, "complete": complete, "overflow": overflow,
+            "total": float(synthetic + complete - overflow)}
 
 
 def _bounds():
@@ -307,8 +290,8 @@ def compare(shared, joint, s_shared, draws=LIKELIHOOD_DRAWS) -> pd.DataFrame:
     """
     columns = {}
     for name, row, s, free in (("shared rig and pattern, s fitted", shared, s_shared, 1),
-                               ("all fitted jointly", joint, float(joint["s"]) if "s" in joint
-                                else s_shared, len(PARAMETERS) + 13)):
+                               ("all fitted jointly", joint, float(joint["s"]),
+                                len(PARAMETERS) + 13)):
         direction = int(row["direction"])
         on_fit = loglik(_x(row), s, direction, draws, FIT_RNG)
         fresh = loglik(_x(row), s, direction, draws, CHECK_RNG)
