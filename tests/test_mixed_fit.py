@@ -109,3 +109,24 @@ def test_holding_s_fits_the_rig_and_the_pattern_only(best):
     row = mixed_joint.joint_fit(best, 0.05, max_evaluations=30, draws=100, hold_s=True)
     assert row["s"] == pytest.approx(0.05, rel=1e-12)
     assert not np.allclose(forensic._x(row), forensic._x(best))
+
+
+@pytest.mark.parametrize("label", ["forensic_fit", "mixed_joint"])
+def test_a_fitted_rig_is_labelled_with_its_pattern(label):
+    """``load_rigs`` and ``load_pattern`` give back the fit: its views, its pattern, its s."""
+    from sixpoint.study.simulated import rig_fit
+    row = forensic.load_fit().iloc[0] if label == "forensic_fit" else mixed_joint.load_joint().iloc[0]
+    exact = forensic.exact_views(forensic._x(row)[:10], int(row["direction"]))
+    np.testing.assert_allclose(rig_fit.load_rigs()[label], exact, atol=1e-4)
+    fitted = rig_fit.load_pattern(label)
+    np.testing.assert_allclose(fitted["pattern"].ravel(), row["pattern"], atol=1e-6)
+    assert fitted["independent"] == pytest.approx(row["s"] if label == "mixed_joint" else 0.0,
+                                                  abs=1e-6)
+
+
+def test_a_rig_without_a_pattern_says_so():
+    from sixpoint.study.simulated import rig_fit
+    with pytest.raises(ValueError, match="without a noise pattern"):
+        rig_fit.load_pattern("guess_60cm")
+    with pytest.raises(ValueError, match="`label` must be one of"):
+        rig_fit.load_pattern("nowhere")

@@ -3,7 +3,7 @@ import json
 import numpy as np
 import pytest
 
-from sixpoint.study.simulated import rig_fit
+from sixpoint.study.simulated import rig_fit, variants
 from sixpoint.study.simulated.noise_readings import READINGS, noise_covariance
 
 
@@ -45,7 +45,7 @@ def test_covariance_is_that_of_the_draws(name):
 
 def test_committed_rig_variants_are_in_step_with_the_scan(tmp_path):
     path = tmp_path / "variants.json"
-    rig_fit.write_variants(path)
+    variants.write_variants(path)
     assert json.loads(path.read_text()) == json.loads(rig_fit.VARIANTS_FILE.read_text())
 
 

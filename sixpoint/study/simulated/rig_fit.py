@@ -27,15 +27,17 @@ from ...simulation import project
 
 __all__ = ["VARIANTS_FILE", "object_in_view_radius",
            "rig_parameters", "rig_views",
-           "fingerprints", "scan", "sensitivity", "variant_parameters", "write_variants",
-           "load_rigs", "variant_overrides"]
+           "fingerprints", "scan", "sensitivity",
+           "load_rigs", "variant_overrides", "load_pattern"]
 
 _OBJECT_CM = 50.0
 #: The rigs beside the first guess (``data/rig/parameters.json``), as overrides of it; generated
-#: by :func:`write_variants` from :func:`scan` and the committed fit of
-#: :mod:`sixpoint.study.simulated.rig_centres` (checked by the tests).
+#: by :func:`sixpoint.study.simulated.variants.write_variants` from :func:`scan` and the committed
+#: fits (checked by the tests).
 VARIANTS_FILE = DATA_DIR / "rig" / "variants.json"
 _FITTED_KEYS = ("focal_px", "radius_cm", "elevation_deg", "first_azimuth_deg", "direction")
+#: The keys of a variant that describe it or its fitted noise, not the rig.
+_NOT_RIG = ("description", "pattern_px", "independent_px")
 
 
 def object_in_view_radius(focal_px: float, image_px: int = 512) -> float:
@@ -177,57 +179,6 @@ def sensitivity(best: dict, azimuth_step=5.0, focal_factor=1.15, elevation_step=
     return table
 
 
-def variant_parameters() -> dict:
-    """The rigs beside the first guess: ``in_view`` (the guess moved back until a 50 cm object
-    fits in the image), ``scan_best`` (the best of :func:`scan`) and ``centres_fit`` (the camera
-    centres fitted to Table II and the uniqueness facts, :mod:`sixpoint.study.simulated.rig_centres`)
-    and ``forensic_fit`` (the rig fitted together with one shared noise pattern to Tables I, III
-    and IV, :mod:`sixpoint.study.simulated.forensic`), as labelled overrides.
-
-    Examples
-    --------
-    >>> sorted(variant_parameters())
-    ['centres_fit', 'forensic_fit', 'in_view', 'scan_best']
-    """
-    from . import forensic
-    from .rig_centres import load_fit, rig_overrides
-
-    guess = load_rig_parameters()
-    best = scan().iloc[0]
-    return {
-        "in_view": {"description": "the first guess at the smallest distance at which a 50 cm "
-                    "object fits in the 512 px image",
-                    "radius_cm": round(object_in_view_radius(guess["focal_px"]), 1)},
-        "scan_best": {"description": "the rig of sixpoint.study.simulated.rig_fit.scan's grid that best "
-                      "reproduces the asterisks and Table II's spurious roots (noise-free)",
-                      **{k: (int(best[k]) if k == "direction" else float(best[k]))
-                         for k in _FITTED_KEYS}},
-        "centres_fit": {"description": "the camera centres fitted by least squares to Table II's "
-                        "spurious roots and the uniqueness facts, within the text's constraints "
-                        "(sixpoint.study.simulated.rig_centres; a 50 cm object fills the image)",
-                        **rig_overrides(load_fit().iloc[0])},
-        "forensic_fit": {"description": "the rig fitted together with one noise pattern shared by "
-                         "the nine views and scaled by k to Tables I, III and IV, within the "
-                         "text's bounds (sixpoint.study.simulated.forensic; the circle tilted, "
-                         "its normal the cameras' up; a 50 cm object fills the image)",
-                         **forensic.rig_overrides(forensic.load_fit().iloc[0])},
-    }
-
-
-def write_variants(path=VARIANTS_FILE) -> None:
-    """Regenerate ``data/rig/variants.json`` from :func:`variant_parameters`.
-
-    Examples
-    --------
-    >>> import pathlib, tempfile
-    >>> path = pathlib.Path(tempfile.mkdtemp()) / "variants.json"
-    >>> write_variants(path)
-    >>> path.read_text() == VARIANTS_FILE.read_text()
-    True
-    """
-    pathlib.Path(path).write_text(json.dumps(variant_parameters(), indent=2) + "\n")
-
-
 def load_rigs(path=VARIANTS_FILE) -> dict:
     """Every labelled rig's exact views (9, 6, 2): the first guess and the variants.
 
@@ -235,7 +186,7 @@ def load_rigs(path=VARIANTS_FILE) -> dict:
     --------
     >>> rigs = load_rigs()
     >>> list(rigs), rigs["guess_60cm"].shape
-    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit'], (9, 6, 2))
+    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit', 'mixed_joint'], (9, 6, 2))
     """
     labels = [load_rig_parameters()["label"], *json.loads(pathlib.Path(path).read_text())]
     return {label: rig_views(**variant_overrides(label, path)) for label in labels}
@@ -256,4 +207,38 @@ def variant_overrides(label: str, path=VARIANTS_FILE) -> dict:
     if label not in variants:
         raise ValueError(f"`rig` must be one of {[load_rig_parameters()['label'], *variants]}, "
                          f"got {label!r}")
-    return {k: v for k, v in variants[label].items() if k != "description"}
+    return {k: v for k, v in variants[label].items() if k not in _NOT_RIG}
+
+
+def load_pattern(label: str, path=VARIANTS_FILE) -> dict:
+    """The noise fitted together with a labelled rig: ``pattern`` (6, 2), the offsets of the six
+    points in pixels per unit of k at the rig's image scale (a 50 cm object across the image),
+    shared by the nine views, and ``independent`` s, the size of each view's own part
+    (view v at level k is its exact projection plus k (pattern + s Z_v), Z_v standard
+    normal; 0 for the shared fit).
+
+    Raises
+    ------
+    ValueError
+        If ``label`` is not a labelled rig, or is one fitted without a pattern.
+
+    Examples
+    --------
+    >>> fitted = load_pattern("mixed_joint")
+    >>> fitted["pattern"].shape, fitted["independent"] > 0, load_pattern("forensic_fit")["independent"]
+    ((6, 2), True, 0.0)
+    >>> load_pattern("in_view")
+    Traceback (most recent call last):
+    ...
+    ValueError: `label` 'in_view' is a rig fitted without a noise pattern; the rigs with one: ['forensic_fit', 'mixed_joint']
+    """
+    variants = json.loads(pathlib.Path(path).read_text())
+    with_pattern = [name for name, v in variants.items() if "pattern_px" in v]
+    if label not in variants and label != load_rig_parameters()["label"]:
+        raise ValueError(f"`label` must be one of {[load_rig_parameters()['label'], *variants]}, "
+                         f"got {label!r}")
+    if label not in with_pattern:
+        raise ValueError(f"`label` {label!r} is a rig fitted without a noise pattern; the rigs "
+                         f"with one: {with_pattern}")
+    return {"pattern": np.reshape(variants[label]["pattern_px"], (6, 2)),
+            "independent": float(variants[label]["independent_px"])}
