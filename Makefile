@@ -23,13 +23,14 @@ LONGEST_FIRST := notebooks/10_forensic_fit.ipynb notebooks/07_beyond_the_paper.i
 
 setup: $(STAMP)
 
+# Installed without byte-compiling every module: Python compiles, and caches, the ones imported.
 $(STAMP): environment.txt pyproject.toml
 	@found="$$($(PYTHON) -c 'import sys; print("%d.%d.%d" % sys.version_info[:3])')" || { \
 	  echo "sixpoint needs Python $(PYTHON_FLOOR) or newer: '$(PYTHON)' did not run"; exit 1; }; \
 	if [ "$$(printf '%s\n' "$(PYTHON_FLOOR)" "$$found" | sort -V | head -n 1)" != "$(PYTHON_FLOOR)" ]; then \
 	  echo "sixpoint needs Python $(PYTHON_FLOOR) or newer; $(PYTHON) is Python $$found (set PYTHON=python3.12, for example)"; exit 1; fi
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-compile -r environment.txt
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 

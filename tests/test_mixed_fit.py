@@ -87,9 +87,10 @@ def test_no_size_left_gives_empty_held_out_frames(monkeypatch):
 
     rejected = pd.DataFrame({"s": [0.01, 0.1], "p_values": 0.001, "p_magnitude": 0.001,
                              "p_all": 0.001, "magnitude_ratio": 1.0})
-    monkeypatch.setattr(mixed_joint, "goodness_of_fit", lambda joint, draws: rejected)
-    out = mixed_joint.judge(mixed_joint.load_joint().iloc[0])
+    monkeypatch.setattr(mixed_joint, "goodness_of_fit", lambda joint, draws, grid=None: rejected)
+    out = mixed_joint.judge(mixed_joint.load_joint().iloc[0], draws=50)
     assert out["sizes"]["members"] == [] and out["bands"].empty and out["verdicts"].empty
+    assert 0 < out["own"]["p_held_out"] <= 1 and out["own"]["p_fitted"] == 0.001
 
 
 def test_the_committed_profile_holds_its_sizes_and_reproduces_its_likelihoods():
@@ -130,3 +131,14 @@ def test_a_rig_without_a_pattern_says_so():
         rig_fit.load_pattern("guess_60cm")
     with pytest.raises(ValueError, match="`label` must be one of"):
         rig_fit.load_pattern("nowhere")
+
+
+def test_the_joint_fit_in_processes_is_the_same_fit(tmp_path):
+    """``workers`` only spreads the runs and the profile's points over processes: the written
+    fit is the same, byte for byte."""
+    settings = {"starts": 2, "max_evaluations": 3, "draws": 50, "profile_sizes": (0.1,)}
+    mixed_joint.write_joint(settings, tmp_path / "one.json")
+    mixed_joint.write_joint(settings, tmp_path / "two.json", workers=2)
+    assert (tmp_path / "one.json").read_text() == (tmp_path / "two.json").read_text()
+    with pytest.raises(ValueError, match="`workers`"):
+        mixed_joint.write_joint(settings, tmp_path / "none.json", workers=0)

@@ -56,7 +56,7 @@ S_BOUNDS = (1e-3, 1.0)
 #: bounds), each with the s of largest likelihood on the grid, at most ``max_evaluations``
 #: likelihoods each; then the best run's rig and pattern fitted again with s held at each of
 #: ``profile_sizes``, sizes the calibrated test of the fitted values allows.
-JOINT_SETTINGS = {"starts": 3, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAWS,
+JOINT_SETTINGS = {"starts": 5, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAWS,
                   "profile_sizes": (0.0562, 0.1)}
 
 
@@ -175,20 +175,20 @@ def s_profile(run, sizes=JOINT_SETTINGS["profile_sizes"], max_evaluations=3000,
     >>> table["s"].tolist(), bool(table["loglik"].iloc[0] >= table["start_loglik"].iloc[0])
     ([0.1], True)
     """
-    rows = []
-    for s in sizes:
-        rows.append(joint_fit(run, s, max_evaluations, draws, progress=progress, hold_s=True))
-        if report is not None:
-            report(rows[-1])
-    return pd.DataFrame(rows).reset_index(drop=True)
+    settings = {"max_evaluations": max_evaluations, "draws": draws}
+    return pd.DataFrame(_map([(run, s, settings) for s in sizes], 1, None, report,
+                             progress)).reset_index(drop=True)
 
 
-def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step=None):
+def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step=None,
+                workers=1):
     """Run :func:`joint_fit` from each of the shared fit's best ``starts`` optima (the s of
     largest likelihood on :data:`.mixed_fit.S_GRID` at each), then :func:`s_profile` of the
     best run at ``profile_sizes``, and write every run, best first, the profile and the
     settings to ``data/rig/mixed_fit.json``.  ``progress`` wraps the starts,
-    ``report`` receives each run's row, ``step`` is :func:`joint_fit`'s ``progress``.
+    ``report`` receives each run's row, ``step`` is :func:`joint_fit`'s ``progress``.  With
+    ``workers`` > 1 the runs, then the profile's points, go to that many processes (each
+    run's result is the same as in one process; ``step`` is then not called).
 
     Examples
     --------
@@ -197,24 +197,52 @@ def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step
     >>> write_joint({"starts": 1, "max_evaluations": 2, "draws": 100}, path)   # doctest: +SKIP
     """
     settings = {**JOINT_SETTINGS, **(settings or {})}
+    if workers < 1:
+        raise ValueError(f"`workers` must be at least 1, got {workers}")
     starts = load_fit().iloc[:settings["starts"]]
-    rows = []
     plan = [row for _, row in starts.iterrows()]
-    for start in (plan if progress is None else progress(plan)):
-        profile = likelihood_profile(start, draws=settings["draws"], rng=FIT_RNG)
-        s0 = float(profile.loc[profile["loglik"].idxmax(), "s"])
-        row = joint_fit(start, s0, settings["max_evaluations"], settings["draws"],
-                        progress=step)
-        row["start_cost"] = float(start["cost"])
-        rows.append(row)
-        if report is not None:
-            report(row)
+    tasks = [(start, None, settings) for start in plan]
+    rows = _map(tasks, workers, progress, report, step)
     table = pd.DataFrame(rows).sort_values("loglik", ascending=False, ignore_index=True)
-    profile = s_profile(table.iloc[0], settings["profile_sizes"], settings["max_evaluations"],
-                        settings["draws"], progress=step, report=report)
+    profile = pd.DataFrame(_map([(table.iloc[0], s, settings) for s in settings["profile_sizes"]],
+                                workers, None, report, step))
     pathlib.Path(path).write_text(json.dumps({"settings": settings, "fit_rng": FIT_RNG,
                                               "runs": _records(table),
                                               "profile": _records(profile)}, indent=1) + "\n")
+
+
+def _map(tasks, workers, progress, report, step):
+    """:func:`_run` of each task, in order, in this process or in ``workers`` processes."""
+    if workers == 1:
+        rows = []
+        for task in (tasks if progress is None else progress(tasks)):
+            rows.append(_run(*task, step=step))
+            if report is not None:
+                report(rows[-1])
+        return rows
+    import concurrent.futures
+    import multiprocessing
+    with concurrent.futures.ProcessPoolExecutor(
+            min(workers, len(tasks)), mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = [pool.submit(_run, *task) for task in tasks]
+        for future in (concurrent.futures.as_completed(futures) if progress is None
+                       else progress(concurrent.futures.as_completed(futures))):
+            if report is not None:
+                report(future.result())
+        return [future.result() for future in futures]
+
+
+def _run(start, held_s, settings, step=None):
+    """One run of :func:`write_joint`: from ``start`` at the s of largest likelihood on the
+    grid, or, with ``held_s``, a profile point with s held there."""
+    if held_s is not None:
+        return joint_fit(start, held_s, settings["max_evaluations"], settings["draws"],
+                         progress=step, hold_s=True)
+    profile = likelihood_profile(start, draws=settings["draws"], rng=FIT_RNG)
+    s0 = float(profile.loc[profile["loglik"].idxmax(), "s"])
+    row = joint_fit(start, s0, settings["max_evaluations"], settings["draws"], progress=step)
+    row["start_cost"] = float(start["cost"])
+    return row
 
 
 def _records(table):
@@ -342,47 +370,55 @@ def judge(joint, draws=TEST_DRAWS) -> dict:
     calibrated two-sided test on the fitted values at every size of :data:`.mixed_fit.S_GRID`
     (``test``) and its set of sizes not rejected (``sizes``); under every size of that set the
     held-out entries' bands (``bands``), their combined p (``combined``) and each entry's
-    verdict on the set (``verdicts``) -- empty frames where no size is left.
+    verdict on the set (``verdicts``) -- empty frames where no size is left; and both tests at
+    the run's own s (``own``: the fitted values' p and the held-out entries' combined p).
 
     Examples
     --------
     >>> out = judge(load_joint().iloc[0], draws=20)                  # doctest: +SKIP
     >>> sorted(out)                                                  # doctest: +SKIP
-    ['bands', 'combined', 'sizes', 'test', 'verdicts']
+    ['bands', 'combined', 'own', 'sizes', 'test', 'verdicts']
     """
     test = goodness_of_fit(joint, draws=draws)
     sizes = size_set(test)
+    s = float(joint["s"])
+    own = {"p_fitted": float(goodness_of_fit(joint, grid=(s,), draws=draws)["p_all"].iloc[0]),
+           "p_held_out": float(held_out_on_the_set(joint, [s], draws=draws)[1]["p_held_out"]
+                               .iloc[0])}
     if not sizes["members"]:
         empty = pd.DataFrame()
         return {"test": test, "sizes": sizes, "bands": empty, "combined": empty,
-                "verdicts": empty}
+                "verdicts": empty, "own": own}
     bands, combined = held_out_on_the_set(joint, sizes["members"], draws=draws)
     return {"test": test, "sizes": sizes, "bands": bands, "combined": combined,
-            "verdicts": set_verdicts(bands)}
+            "verdicts": set_verdicts(bands), "own": own}
 
 
 def summary(runs, judged) -> pd.DataFrame:
     """One row per run of :func:`write_joint` (``runs``, best first) with its :func:`judge`
     (``judged``, in the same order): the shared optimum it started from (its cost), the
-    likelihood reached and its s, the sizes the fitted values do not reject, and the sizes at
+    likelihood reached and its s, both tests at that s (the fitted values' p, the held-out
+    entries' combined p), the sizes of the grid the fitted values do not reject, and those at
     which the held-out entries together are compatible (combined p above 0.05), with the
     largest combined p.
 
     Examples
     --------
     >>> runs = pd.DataFrame({"start_cost": [10.0], "loglik": [50.0], "s": [0.03]})
-    >>> judged = [{"sizes": {"range": (0.01, 0.1)},
+    >>> judged = [{"sizes": {"range": (0.01, 0.1)}, "own": {"p_fitted": 0.4, "p_held_out": 0.01},
     ...            "combined": pd.DataFrame({"s": [0.01, 0.1], "p_held_out": [0.001, 0.3],
     ...                                      "compatible": [False, True]})}]
-    >>> summary(runs, judged).iloc[0]["held out compatible at s"]
-    '0.1'
+    >>> row = summary(runs, judged).iloc[0]
+    >>> float(row["held-out p at s"]), row["held out compatible at s"]
+    (0.01, '0.1')
     """
     rows = []
     for (_, run), out in zip(runs.iterrows(), judged):
         combined = out["combined"]
         passing = combined[combined["compatible"]]["s"].tolist() if len(combined) else []
         rows.append({"start's cost": float(run["start_cost"]), "loglik": float(run["loglik"]),
-                     "s": float(run["s"]),
+                     "s": float(run["s"]), "fitted p at s": out["own"]["p_fitted"],
+                     "held-out p at s": out["own"]["p_held_out"],
                      "fitted values: sizes not rejected": out["sizes"]["range"],
                      "held out compatible at s": (", ".join(f"{v:g}" for v in passing)
                                                   or "none"),
@@ -392,15 +428,16 @@ def summary(runs, judged) -> pd.DataFrame:
 
 
 def main(argv=None) -> int:
-    """``python -m sixpoint.study.simulated.mixed_joint [--starts K] [--evaluations N]``: the
-    joint fit and its profile in s, written to ``data/rig/mixed_fit.json`` (about 40 minutes on
-    one core).
+    """``python -m sixpoint.study.simulated.mixed_joint [--starts K] [--evaluations N]
+    [--workers W]``: the joint fit and its profile in s, written to ``data/rig/mixed_fit.json``
+    (about 9 minutes a run and 9 the profile on one core; the runs, then the profile's points,
+    in ``W`` processes).
 
     Examples
     --------
     >>> main(["--starts", "0"])
     Traceback (most recent call last):
-    SystemExit: --starts and --evaluations must be at least 1
+    SystemExit: --starts, --evaluations and --workers must be at least 1
     """
     import argparse
 
@@ -409,9 +446,10 @@ def main(argv=None) -> int:
                                      description="The mixed model fitted jointly.")
     parser.add_argument("--starts", type=int, default=JOINT_SETTINGS["starts"])
     parser.add_argument("--evaluations", type=int, default=JOINT_SETTINGS["max_evaluations"])
+    parser.add_argument("--workers", type=int, default=1)
     args = parser.parse_args(argv)
-    if args.starts < 1 or args.evaluations < 1:
-        raise SystemExit("--starts and --evaluations must be at least 1")
+    if args.starts < 1 or args.evaluations < 1 or args.workers < 1:
+        raise SystemExit("--starts, --evaluations and --workers must be at least 1")
     runs = args.starts + len(JOINT_SETTINGS["profile_sizes"])
     bar = tqdm(total=args.evaluations * runs, desc="likelihoods", file=sys.stderr)
     done = {"before": 0}
@@ -423,11 +461,13 @@ def main(argv=None) -> int:
 
     def report(row):
         done["before"] += int(row["evaluations"])
+        bar.n = done["before"]
+        bar.refresh()
         tqdm.write(f"loglik {row['loglik']:.3f} from {row['start_loglik']:.3f}, "
                    f"s {row['s']:.4g}, status {row['status']}", file=sys.stderr)
 
     write_joint({"starts": args.starts, "max_evaluations": args.evaluations},
-                report=report, step=step)
+                report=report, step=step if args.workers == 1 else None, workers=args.workers)
     bar.close()
     print(f"wrote {JOINT_FILE}")
     return 0
