@@ -113,3 +113,30 @@ def test_committed_search_is_in_step():
     expected = pd.read_csv(__import__("io").StringIO(ps.format_search(again)))
     pd.testing.assert_frame_equal(expected.reset_index(drop=True),
                                   rows.reset_index(drop=True), check_dtype=False)
+
+
+def test_aliases_are_solved_once_and_give_the_same_row(monkeypatch):
+    """+-k as the width at image scale 0.5 is +-k/2 as the half-width at 1 (no rounding): one
+    solve, the same row; with rounding to whole pixels they differ, and both are solved."""
+    import importlib
+    search_module = importlib.import_module("sixpoint.study.simulated.protocol.search")
+    solved = []
+    real = search_module.simulate_many
+
+    def counting(views, readings, *args, **kwargs):
+        solved.extend(readings)
+        return real(views, readings, *args, **kwargs)
+
+    monkeypatch.setattr(search_module, "simulate_many", counting)
+    rigs = {"in_view": load_rigs()["in_view"]}
+    readings = [ps.Reading(width="half-width", fill=1.0), ps.Reading(width="width", fill=0.5),
+                ps.Reading(width="half-width", fill=1.0, rounding="after"),
+                ps.Reading(width="width", fill=0.5, rounding="after")]
+    table = ps.search(rigs, readings, draws=10)
+    assert len(table) == 4 and len(solved) == 3
+    stats = [c for c in table.columns if c.startswith("p_") or c == "magnitude_ratio"]
+    assert table.loc[0, stats].tolist() == table.loc[1, stats].tolist()
+    direct = ps.search(rigs, [readings[1]], draws=10)       # solved on its own: the same, to rounding
+    np.testing.assert_allclose(direct.loc[0, stats].to_numpy(float),
+                               table.loc[1, stats].to_numpy(float), rtol=1e-9)
+    assert table.loc[2, stats].tolist() != table.loc[3, stats].tolist()

@@ -40,18 +40,34 @@ def search(rigs: dict, readings=None, draws=200, rng=0, workers=1, progress=None
 
 def _judged(pairs, rigs, draws, rng, workers, group=16, progress=None):
     """Judge ``pairs`` of (rig label, reading), ``group`` readings solved per batch call;
-    ``progress`` optionally wraps the groups (a progress bar)."""
-    records = []
-    starts = range(0, len(pairs), group)
+    ``progress`` optionally wraps the groups (a progress bar).  Aliases (:func:`_alias`) draw
+    the same noise relative to the image from the same seed: each is solved once and its row
+    repeated for the others."""
+    first, distinct = {}, []
+    for label, reading in pairs:
+        if _alias(label, reading) not in first:
+            first[_alias(label, reading)] = len(distinct)
+            distinct.append((label, reading))
+    judged = []
+    starts = range(0, len(distinct), group)
     for start in (starts if progress is None else progress(starts)):
-        chunk = pairs[start:start + group]
-        views = []
-        for label, reading in chunk:
-            views.append(views_at(rigs[label], label, reading.fill))
+        chunk = distinct[start:start + group]
+        views = [views_at(rigs[label], label, reading.fill) for label, reading in chunk]
         samples = simulate_many(views, [reading for _, reading in chunk], draws, rng, workers)
-        records += [{"rig": label, **reading.factors(), **judge_reading(sample)}
-                    for (label, reading), sample in zip(chunk, samples)]
-    return pd.DataFrame.from_records(records)
+        judged += [judge_reading(sample) for sample in samples]
+    return pd.DataFrame.from_records([{"rig": label, **reading.factors(),
+                                       **judged[first[_alias(label, reading)]]}
+                                      for label, reading in pairs])
+
+
+def _alias(label, reading):
+    """What a reading's realisations depend on: without rounding, +-k as the width at image
+    scale f draws the same noise relative to the image as +-k/2 as the half-width at f/2."""
+    if reading.rounding != "none":
+        return label, reading
+    relative = (1.0 if reading.width == "half-width" else 0.5) / reading.fill
+    return (label, reading.distribution, reading.views, reading.levels, reading.points,
+            round(relative, 9))
 
 
 def summary_by_rig(table: pd.DataFrame, alpha=0.05) -> pd.DataFrame:
