@@ -278,15 +278,13 @@ def profile_verdicts(profile, run, draws=TEST_DRAWS) -> pd.DataFrame:
     rows = []
     for _, point in pd.concat([run.to_frame().T, profile], ignore_index=True).iterrows():
         s = float(point["s"])
-        fitted = goodness_of_fit(point, grid=(s,), draws=draws).iloc[0]
-        combined = held_out_on_the_set(point, [s], draws=draws)[1].iloc[0]
+        tests = _tests_at_own_size(point, draws)
         held = loglik(_x(run), s, int(run["direction"]), LIKELIHOOD_DRAWS, FIT_RNG)["total"]
         rows.append({"s": s, "loglik": float(point["loglik"]),
                      "below the run": float(run["loglik"] - point["loglik"]),
                      "below the run, its rig and pattern held": float(run["loglik"] - held),
-                     "fitted values p": float(fitted["p_all"]),
-                     "held-out p": float(combined["p_held_out"]),
-                     "held out compatible": bool(combined["compatible"])})
+                     "fitted values p": tests["p_fitted"], "held-out p": tests["p_held_out"],
+                     "held out compatible": tests["compatible"]})
     return pd.DataFrame.from_records(rows)
 
 
@@ -371,7 +369,7 @@ def judge(joint, draws=TEST_DRAWS) -> dict:
     (``test``) and its set of sizes not rejected (``sizes``); under every size of that set the
     held-out entries' bands (``bands``), their combined p (``combined``) and each entry's
     verdict on the set (``verdicts``) -- empty frames where no size is left; and both tests at
-    the run's own s (``own``: the fitted values' p and the held-out entries' combined p).
+    the run's own s (``own``, :func:`_tests_at_own_size`).
 
     Examples
     --------
@@ -381,10 +379,7 @@ def judge(joint, draws=TEST_DRAWS) -> dict:
     """
     test = goodness_of_fit(joint, draws=draws)
     sizes = size_set(test)
-    s = float(joint["s"])
-    own = {"p_fitted": float(goodness_of_fit(joint, grid=(s,), draws=draws)["p_all"].iloc[0]),
-           "p_held_out": float(held_out_on_the_set(joint, [s], draws=draws)[1]["p_held_out"]
-                               .iloc[0])}
+    own = _tests_at_own_size(joint, draws)
     if not sizes["members"]:
         empty = pd.DataFrame()
         return {"test": test, "sizes": sizes, "bands": empty, "combined": empty,
@@ -392,6 +387,17 @@ def judge(joint, draws=TEST_DRAWS) -> dict:
     bands, combined = held_out_on_the_set(joint, sizes["members"], draws=draws)
     return {"test": test, "sizes": sizes, "bands": bands, "combined": combined,
             "verdicts": set_verdicts(bands), "own": own}
+
+
+def _tests_at_own_size(point, draws):
+    """Both tests at the s of ``point`` (a run or a profile point): the fitted values'
+    calibrated p (``p_fitted``), the held-out entries' combined p (``p_held_out``) and whether
+    they are compatible (``compatible``)."""
+    s = float(point["s"])
+    combined = held_out_on_the_set(point, [s], draws=draws)[1].iloc[0]
+    return {"p_fitted": float(goodness_of_fit(point, grid=(s,), draws=draws)["p_all"].iloc[0]),
+            "p_held_out": float(combined["p_held_out"]),
+            "compatible": bool(combined["compatible"])}
 
 
 def summary(runs, judged) -> pd.DataFrame:
