@@ -43,11 +43,12 @@ def _judged(pairs, rigs, draws, rng, workers, group=16, progress=None):
     ``progress`` optionally wraps the groups (a progress bar).  Aliases (:func:`_alias`) draw
     the same noise relative to the image from the same seed: each is solved once and its row
     repeated for the others."""
+    keys = [_alias(label, reading) for label, reading in pairs]
     first, distinct = {}, []
-    for label, reading in pairs:
-        if _alias(label, reading) not in first:
-            first[_alias(label, reading)] = len(distinct)
-            distinct.append((label, reading))
+    for key, pair in zip(keys, pairs):
+        if key not in first:
+            first[key] = len(distinct)
+            distinct.append(pair)
     judged = []
     starts = range(0, len(distinct), group)
     for start in (starts if progress is None else progress(starts)):
@@ -55,9 +56,8 @@ def _judged(pairs, rigs, draws, rng, workers, group=16, progress=None):
         views = [views_at(rigs[label], label, reading.fill) for label, reading in chunk]
         samples = simulate_many(views, [reading for _, reading in chunk], draws, rng, workers)
         judged += [judge_reading(sample) for sample in samples]
-    return pd.DataFrame.from_records([{"rig": label, **reading.factors(),
-                                       **judged[first[_alias(label, reading)]]}
-                                      for label, reading in pairs])
+    return pd.DataFrame.from_records([{"rig": label, **reading.factors(), **judged[first[key]]}
+                                      for key, (label, reading) in zip(keys, pairs)])
 
 
 def _alias(label, reading):
