@@ -13,6 +13,10 @@ endif
 export SIXPOINT_VGG_DATA
 export MPLBACKEND := Agg
 export PYTHONHASHSEED := 0
+# The parallelism is across processes (make -j2, pytest -n 2): one BLAS thread each, since
+# OpenBLAS's idle threads spin on the core the other process needs (the same work took twice
+# the CPU time). Results do not depend on it: CI's second back-end runs two threads.
+export OPENBLAS_NUM_THREADS ?= 1
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 # The longest notebooks first, so that two at a time finish together.
