@@ -76,6 +76,36 @@ def test_the_joint_fit_returns_the_best_point_it_evaluated(best):
     assert again["total"] == pytest.approx(row["loglik"], abs=1e-9)
 
 
+def test_a_restart_resumes_from_the_run_and_stops_on_its_gain(best):
+    """A restart begins at the run's optimum (its likelihood, on the same realisations), never
+    ends below it, counts every evaluation, and stops at the first restart that gains less than
+    ``restart_gain`` or after ``max_restarts``."""
+    run = mixed_joint.joint_fit(best, 0.0422, max_evaluations=20, draws=100)
+    run["start_cost"] = float(best["cost"])
+    settings = {"max_evaluations": 20, "draws": 100, "max_restarts": 2}
+    once = mixed_joint._restarted(run, {**settings, "restart_gain": np.inf})
+    twice = mixed_joint._restarted(run, {**settings, "restart_gain": -np.inf})
+    assert once["restarts"] == 1 and twice["restarts"] == 2
+    assert run["loglik"] <= once["loglik"] <= twice["loglik"]
+    assert once["restart_gain"] == pytest.approx(once["loglik"] - run["loglik"], abs=1e-12)
+    assert once["evaluations"] > run["evaluations"]
+    assert once["start_loglik"] == run["start_loglik"]
+    resumed = mixed_joint.joint_fit(run, run["s"], max_evaluations=1, draws=100)
+    assert resumed["start_loglik"] == pytest.approx(run["loglik"], abs=1e-9)
+
+
+def test_the_committed_runs_restarted_gained_less_than_the_tolerance_or_ran_out():
+    """The restarted runs of the committed fit end on a restart that gained less than
+    ``restart_gain``, or on the last restart allowed (then the file says how much it gained)."""
+    settings = mixed_joint.json.loads(mixed_joint.JOINT_FILE.read_text())["settings"]
+    runs = mixed_joint.load_joint()
+    restarted = runs[runs["restarts"] > 0]
+    assert len(restarted) == settings["restarted"]
+    assert ((restarted["restart_gain"] < settings["restart_gain"])
+            | (restarted["restarts"] == settings["max_restarts"])).all()
+    assert runs.loc[runs["restarts"] == 0, "restart_gain"].isna().all()
+
+
 def test_the_likelihood_refuses_a_size_that_is_not_positive(best):
     with pytest.raises(ValueError, match="`s`"):
         mixed_joint.loglik(forensic._x(best), 0.0, int(best["direction"]), draws=10)

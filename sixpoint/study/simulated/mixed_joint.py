@@ -41,7 +41,8 @@ from .mixed_fit import (LIKELIHOOD_DRAWS, TEST_DRAWS, _realisations, _solved, go
 
 __all__ = ["JOINT_FILE", "FIT_RNG", "CHECK_RNG", "S_BOUNDS", "JOINT_SETTINGS", "SEARCH_SCALES",
            "loglik", "joint_fit", "s_profile", "write_joint", "load_joint", "load_profile",
-           "compare", "parameters_moved", "judge", "summary", "profile_verdicts", "main"]
+           "runs_table", "compare", "parameters_moved", "judge", "summary", "profile_verdicts",
+           "main"]
 
 #: Where :func:`write_joint` keeps the joint fit.
 JOINT_FILE = DATA_DIR / "rig" / "mixed_fit.json"
@@ -54,9 +55,12 @@ CHECK_RNG = 7
 S_BOUNDS = (1e-3, 1.0)
 #: The search: Powell's method from the shared fit (its best ``starts`` optima under the text's
 #: bounds), each with the s of largest likelihood on the grid, at most ``max_evaluations``
-#: likelihoods each; then the best run's rig and pattern fitted again with s held at each of
-#: ``profile_sizes``, sizes the calibrated test of the fitted values allows.
+#: likelihoods each; the best ``restarted`` runs restarted from their optima (Powell's
+#: directions reset, the same budget) until a restart gains less than ``restart_gain`` in
+#: log-likelihood or ``max_restarts`` are done; then the best run's rig and pattern fitted again
+#: with s held at each of ``profile_sizes``, sizes the calibrated test of the fitted values allows.
 JOINT_SETTINGS = {"starts": 5, "max_evaluations": 6000, "draws": LIKELIHOOD_DRAWS,
+                  "restarted": 2, "restart_gain": 0.5, "max_restarts": 3,
                   "profile_sizes": (0.0562, 0.1)}
 
 
@@ -183,12 +187,13 @@ def s_profile(run, sizes=JOINT_SETTINGS["profile_sizes"], max_evaluations=3000,
 def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step=None,
                 workers=1):
     """Run :func:`joint_fit` from each of the shared fit's best ``starts`` optima (the s of
-    largest likelihood on :data:`.mixed_fit.S_GRID` at each), then :func:`s_profile` of the
-    best run at ``profile_sizes``, and write every run, best first, the profile and the
-    settings to ``data/rig/mixed_fit.json``.  ``progress`` wraps the starts,
-    ``report`` receives each run's row, ``step`` is :func:`joint_fit`'s ``progress``.  With
-    ``workers`` > 1 the runs, then the profile's points, go to that many processes (each
-    run's result is the same as in one process; ``step`` is then not called).
+    largest likelihood on :data:`.mixed_fit.S_GRID` at each), restart the best ``restarted``
+    of them (:data:`JOINT_SETTINGS`), then :func:`s_profile` of the best run at
+    ``profile_sizes``, and write every run, best first, the profile and the settings to
+    ``data/rig/mixed_fit.json``.  ``progress`` wraps the starts, ``report`` receives each
+    run's row, ``step`` is :func:`joint_fit`'s ``progress``.  With ``workers`` > 1 the runs,
+    the restarts, then the profile's points, go to that many processes (each run's result is
+    the same as in one process; ``step`` is then not called).
 
     Examples
     --------
@@ -203,7 +208,19 @@ def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step
     plan = [row for _, row in starts.iterrows()]
     tasks = [(start, None, settings) for start in plan]
     rows = _map(tasks, workers, progress, report, step)
-    table = pd.DataFrame(rows).sort_values("loglik", ascending=False, ignore_index=True)
+    _finish(pd.DataFrame(rows), settings, path, report, step, workers)
+
+
+def _finish(runs, settings, path, report, step, workers):
+    """:func:`write_joint` from its first runs (``runs``, in any order) on: the restarts, the
+    profile, the file."""
+    table = runs.sort_values("loglik", ascending=False, ignore_index=True)
+    table["restarts"], table["restart_gain"] = 0, float("nan")
+    chosen = min(settings["restarted"], len(table))
+    again = _map([(table.iloc[i], None, settings, True) for i in range(chosen)],
+                 workers, None, report, step)
+    table = pd.concat([pd.DataFrame(again), table.iloc[chosen:]], ignore_index=True)
+    table = table.sort_values("loglik", ascending=False, ignore_index=True)
     profile = pd.DataFrame(_map([(table.iloc[0], s, settings) for s in settings["profile_sizes"]],
                                 workers, None, report, step))
     pathlib.Path(path).write_text(json.dumps({"settings": settings, "fit_rng": FIT_RNG,
@@ -232,9 +249,12 @@ def _map(tasks, workers, progress, report, step):
         return [future.result() for future in futures]
 
 
-def _run(start, held_s, settings, step=None):
+def _run(start, held_s, settings, restart=False, step=None):
     """One run of :func:`write_joint`: from ``start`` at the s of largest likelihood on the
-    grid, or, with ``held_s``, a profile point with s held there."""
+    grid; with ``restart``, the run ``start`` restarted (:func:`_restarted`); or, with
+    ``held_s``, a profile point with s held there."""
+    if restart:
+        return _restarted(start, settings, step)
     if held_s is not None:
         return joint_fit(start, held_s, settings["max_evaluations"], settings["draws"],
                          progress=step, hold_s=True)
@@ -245,10 +265,37 @@ def _run(start, held_s, settings, step=None):
     return row
 
 
+def _restarted(run, settings, step=None):
+    """``run`` restarted from its optimum, at most ``max_restarts`` times, until a restart gains
+    less than ``restart_gain``: the last optimum, with the first run's start (``start_cost``,
+    ``start_loglik``), every evaluation counted, the number of restarts and the last one's gain
+    (``restart_gain``; a search that still gains when restarted has not converged)."""
+    row = run
+    for n in range(1, settings["max_restarts"] + 1):
+        again = joint_fit(row, float(row["s"]), settings["max_evaluations"], settings["draws"],
+                          progress=step)
+        # no gain where both are -inf (no realisation complete at either point)
+        gain = (0.0 if again["loglik"] == row["loglik"]
+                else float(again["loglik"] - row["loglik"]))
+        again["evaluations"] = int(row["evaluations"] + again["evaluations"])
+        again["start_loglik"], again["start_cost"] = run["start_loglik"], run["start_cost"]
+        again["restarts"], again["restart_gain"] = n, gain
+        row = again
+        if gain < settings["restart_gain"]:
+            break
+    return row
+
+
 def _records(table):
-    return [{k: (v if isinstance(v, list) else int(v) if k in ("direction", "evaluations",
-                                                                "status") else float(v))
-             for k, v in row.items() if k != "cost"} for _, row in table.iterrows()]
+    """Rows as JSON records: integers where they count, ``None`` (null) for a missing float."""
+    def value(k, v):
+        if isinstance(v, list):
+            return v
+        if k in ("direction", "evaluations", "status", "restarts"):
+            return int(v)
+        return None if np.isnan(v) else float(v)
+    return [{k: value(k, v) for k, v in row.items() if k != "cost"}
+            for _, row in table.iterrows()]
 
 
 def load_profile(path=JOINT_FILE) -> pd.DataFrame:
@@ -286,6 +333,24 @@ def profile_verdicts(profile, run, draws=TEST_DRAWS) -> pd.DataFrame:
                      "fitted values p": tests["p_fitted"], "held-out p": tests["p_held_out"],
                      "held out compatible": tests["compatible"]})
     return pd.DataFrame.from_records(rows)
+
+
+def runs_table(runs) -> pd.DataFrame:
+    """The runs of :func:`load_joint` as notebook 10 shows them: the cost of the shared optimum
+    each started from, the likelihood there and at the run's optimum, how much it rose in the
+    last fifth of its evaluations, its s, scipy's status, and what its last restart gained
+    ("not restarted" for the runs that were not).
+
+    Examples
+    --------
+    >>> runs_table(load_joint()).columns.tolist()[-1]
+    'last restart gained'
+    """
+    columns = ["start_cost", "start_loglik", "loglik", "gain_last_fifth", "s", "status"]
+    table = runs[columns].round(3)
+    gained = runs["restart_gain"].round(3).astype(object)
+    return table.assign(**{"last restart gained": gained.where(runs["restarts"] > 0,
+                                                                "not restarted")})
 
 
 def load_joint(path=JOINT_FILE) -> pd.DataFrame:
@@ -436,8 +501,8 @@ def summary(runs, judged) -> pd.DataFrame:
 def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.mixed_joint [--starts K] [--evaluations N]
     [--workers W]``: the joint fit and its profile in s, written to ``data/rig/mixed_fit.json``
-    (about 9 minutes a run and 9 the profile on one core; the runs, then the profile's points,
-    in ``W`` processes).
+    (about 9 minutes a run, a restart or a profile point on one core; the runs, the restarts,
+    then the profile's points, in ``W`` processes).
 
     Examples
     --------
@@ -456,8 +521,10 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.starts < 1 or args.evaluations < 1 or args.workers < 1:
         raise SystemExit("--starts, --evaluations and --workers must be at least 1")
-    runs = args.starts + len(JOINT_SETTINGS["profile_sizes"])
-    bar = tqdm(total=args.evaluations * runs, desc="likelihoods", file=sys.stderr)
+    # at most: every start, every restart of the runs restarted, every profile point
+    runs = (args.starts + JOINT_SETTINGS["restarted"] * JOINT_SETTINGS["max_restarts"]
+            + len(JOINT_SETTINGS["profile_sizes"]))
+    bar = tqdm(total=args.evaluations * runs, desc="likelihoods (at most)", file=sys.stderr)
     done = {"before": 0}
 
     def step(calls, best):
@@ -466,7 +533,7 @@ def main(argv=None) -> int:
         bar.refresh()
 
     def report(row):
-        done["before"] += int(row["evaluations"])
+        done["before"] = min(done["before"] + int(row["evaluations"]), bar.total)
         bar.n = done["before"]
         bar.refresh()
         tqdm.write(f"loglik {row['loglik']:.3f} from {row['start_loglik']:.3f}, "
