@@ -60,11 +60,12 @@ from sixpoint.study.simulated import mixed_joint  # noqa: E402
 
 def test_the_committed_joint_fit_reproduces_its_likelihood():
     """The stored optimum's likelihood, recomputed on the search's realisations: the code and
-    the committed fit have not drifted apart."""
+    the committed fit have not drifted apart (to 1e-5: the second numeric back-end of CI moves
+    it by 1.4e-6)."""
     row = mixed_joint.load_joint().iloc[0]
     draws = mixed_joint.json.loads(mixed_joint.JOINT_FILE.read_text())["settings"]["draws"]
     again = mixed_joint.loglik(forensic._x(row), row["s"], int(row["direction"]), draws=draws)
-    assert again["total"] == pytest.approx(row["loglik"], abs=1e-6)
+    assert again["total"] == pytest.approx(row["loglik"], abs=1e-5)
 
 
 def test_the_joint_fit_returns_the_best_point_it_evaluated(best):
@@ -133,7 +134,7 @@ def test_the_committed_profile_holds_its_sizes_and_reproduces_its_likelihoods():
     assert (profile["loglik"] < run["loglik"]).all()
     for _, point in profile.iterrows():
         again = mixed_joint.loglik(forensic._x(point), point["s"], int(point["direction"]))
-        assert again["total"] == pytest.approx(point["loglik"], abs=1e-6)
+        assert again["total"] == pytest.approx(point["loglik"], abs=1e-5)
 
 
 def test_holding_s_fits_the_rig_and_the_pattern_only(best):

@@ -323,13 +323,17 @@ def profile_verdicts(profile, run, draws=TEST_DRAWS) -> pd.DataFrame:
     ['s', 'loglik', 'below the run']
     """
     rows = []
-    for _, point in pd.concat([run.to_frame().T, profile], ignore_index=True).iterrows():
+    for n, point in pd.concat([run.to_frame().T, profile], ignore_index=True).iterrows():
         s = float(point["s"])
         tests = _tests_at_own_size(point, draws)
-        held = loglik(_x(run), s, int(run["direction"]), LIKELIHOOD_DRAWS, FIT_RNG)["total"]
+        # the first row is the run itself: 0 by definition (recomputed, a likelihood moves by
+        # about 1e-6 with the numeric back-end, and the sign of a zero with it)
+        below_held = 0.0 if n == 0 else float(
+            run["loglik"] - loglik(_x(run), s, int(run["direction"]), LIKELIHOOD_DRAWS,
+                                   FIT_RNG)["total"])
         rows.append({"s": s, "loglik": float(point["loglik"]),
                      "below the run": float(run["loglik"] - point["loglik"]),
-                     "below the run, its rig and pattern held": float(run["loglik"] - held),
+                     "below the run, its rig and pattern held": below_held,
                      "fitted values p": tests["p_fitted"], "held-out p": tests["p_held_out"],
                      "held out compatible": tests["compatible"]})
     return pd.DataFrame.from_records(rows)
