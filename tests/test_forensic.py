@@ -53,6 +53,16 @@ def test_the_committed_fit_has_converged():
     assert history["text"]["history"][-1]["cost"] == pytest.approx(best["cost"], rel=1e-9)
 
 
+@pytest.mark.parametrize("bounds", ["text", "relaxed"])
+def test_the_committed_optima_are_optima_of_the_current_code(bounds):
+    """Least squares from each committed optimum, under the code as it is now, lowers its cost
+    by less than the convergence margin: the optima stand whatever starts found them."""
+    best = forensic.load_fit(bounds=bounds).iloc[0]
+    box = (forensic._LOW, forensic._HIGH) if bounds == "text" else forensic.RELAXED_BOUNDS
+    _, cost = forensic._refine(forensic._x(best), int(best["direction"]), box, max_nfev=40)
+    assert cost >= best["cost"] * (1 - forensic.CONVERGED_MARGIN)
+
+
 def test_a_pattern_of_zeros_leaves_the_ground_truth():
     """With no noise every fitted entry is the ground truth: the residuals are printed - truth."""
     x = np.r_[forensic._x(forensic.load_fit().iloc[0])[:10], np.zeros(12)]
