@@ -111,8 +111,9 @@ def test_widening_the_bounds_never_raises_the_best_cost():
 @pytest.mark.parametrize("bounds", ["text", "relaxed"])
 def test_the_committed_optima_are_optima_of_the_current_code(bounds):
     """Least squares from each committed optimum, under the code as it is now, lowers its cost
-    by less than 0.1 % (the forensic fit's convergence margin)."""
+    by less than the forensic fit's convergence margin (0.1 %)."""
+    from sixpoint.study.simulated import forensic
     best = rc.load_fit(bounds=bounds).iloc[0]
     box = rc.BOUNDS if bounds == "text" else rc.RELAXED_BOUNDS
     _, cost = rc._solve(rc._theta(best), int(best["direction"]), max_nfev=40, bounds=box)
-    assert cost >= best["cost"] * (1 - 1e-3)
+    assert cost >= best["cost"] * (1 - forensic.CONVERGED_MARGIN)

@@ -180,7 +180,7 @@ def s_profile(run, sizes=JOINT_SETTINGS["profile_sizes"], max_evaluations=3000,
     ([0.1], True)
     """
     settings = {"max_evaluations": max_evaluations, "draws": draws}
-    return pd.DataFrame(_map([(run, s, settings) for s in sizes], 1, None, report,
+    return pd.DataFrame(_map([("profile", run, settings, s) for s in sizes], 1, None, report,
                              progress)).reset_index(drop=True)
 
 
@@ -206,7 +206,7 @@ def write_joint(settings=None, path=JOINT_FILE, progress=None, report=None, step
         raise ValueError(f"`workers` must be at least 1, got {workers}")
     starts = load_fit().iloc[:settings["starts"]]
     plan = [row for _, row in starts.iterrows()]
-    tasks = [(start, None, settings) for start in plan]
+    tasks = [("start", start, settings) for start in plan]
     rows = _map(tasks, workers, progress, report, step)
     _finish(pd.DataFrame(rows), settings, path, report, step, workers)
 
@@ -217,12 +217,12 @@ def _finish(runs, settings, path, report, step, workers):
     table = runs.sort_values("loglik", ascending=False, ignore_index=True)
     table["restarts"], table["restart_gain"] = 0, float("nan")
     chosen = min(settings["restarted"], len(table))
-    again = _map([(table.iloc[i], None, settings, True) for i in range(chosen)],
+    again = _map([("restart", table.iloc[i], settings) for i in range(chosen)],
                  workers, None, report, step)
     table = pd.concat([pd.DataFrame(again), table.iloc[chosen:]], ignore_index=True)
     table = table.sort_values("loglik", ascending=False, ignore_index=True)
-    profile = pd.DataFrame(_map([(table.iloc[0], s, settings) for s in settings["profile_sizes"]],
-                                workers, None, report, step))
+    profile = pd.DataFrame(_map([("profile", table.iloc[0], settings, s)
+                                 for s in settings["profile_sizes"]], workers, None, report, step))
     pathlib.Path(path).write_text(json.dumps({"settings": settings, "fit_rng": FIT_RNG,
                                               "runs": _records(table),
                                               "profile": _records(profile)}, indent=1) + "\n")
@@ -249,13 +249,14 @@ def _map(tasks, workers, progress, report, step):
         return [future.result() for future in futures]
 
 
-def _run(start, held_s, settings, restart=False, step=None):
-    """One run of :func:`write_joint`: from ``start`` at the s of largest likelihood on the
-    grid; with ``restart``, the run ``start`` restarted (:func:`_restarted`); or, with
-    ``held_s``, a profile point with s held there."""
-    if restart:
+def _run(kind, start, settings, held_s=None, step=None):
+    """One task of :func:`write_joint`: a run from ``start`` (a shared optimum) at the s of
+    largest likelihood on the grid (``kind`` "start"), the run ``start`` restarted
+    (:func:`_restarted`, "restart"), or a profile point about it with s held at ``held_s``
+    ("profile")."""
+    if kind == "restart":
         return _restarted(start, settings, step)
-    if held_s is not None:
+    if kind == "profile":
         return joint_fit(start, held_s, settings["max_evaluations"], settings["draws"],
                          progress=step, hold_s=True)
     profile = likelihood_profile(start, draws=settings["draws"], rng=FIT_RNG)
