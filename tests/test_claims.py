@@ -37,7 +37,7 @@ def test_practical_criteria_tell_the_readings_apart():
     """Under independent noise on the first guess an experiment of the paper's size almost never
     finds the true solution every time; under one shared, scaled pattern it often does."""
     from sixpoint.study.simulated.protocol import Reading
-    from sixpoint.study.simulated.rig_fit import load_rigs
+    from sixpoint.study.simulated.rig import load_rigs
     rigs = load_rigs()
     plain = claims.practical_verdicts(rigs["guess_60cm"], Reading(), draws=200,
                                       rig_label="guess_60cm")
@@ -52,7 +52,7 @@ def test_practical_criteria_tell_the_readings_apart():
 def test_a_claim_is_undetermined_where_the_members_disagree():
     import pandas as pd
     from sixpoint.study.simulated.protocol import FACTORS, Reading
-    from sixpoint.study.simulated.rig_fit import load_rigs
+    from sixpoint.study.simulated.rig import load_rigs
     members = pd.DataFrame([{"rig": "guess_60cm", **Reading().factors()},
                             {"rig": "scan_best", **dict(zip(FACTORS, ("gaussian", "width", "shared",
                              "scaled", "none", "basis", 1.0)))}])

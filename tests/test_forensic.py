@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sixpoint.study.simulated import forensic
+from sixpoint.study.simulated.fit import forensic
 from sixpoint.study.simulated import protocol as ps
 
 

@@ -199,3 +199,28 @@ def test_the_study_top_level_stays_small():
     """At most eight modules at the study's top level; the rest live in the rooms."""
     top = [p.name for p in (PACKAGE / "study").glob("*.py")]
     assert len(top) <= 8, top
+
+
+#: The fits of the rig and the noise (notebook 11's appendix); below them nothing reads them, so
+#: the readers take only the committed rigs (``simulated.rig.load_rigs``).
+FITS = "sixpoint.study.simulated.fit"
+#: The study's face, which may quote the fits' committed results.
+READS_THE_FITS = {"sixpoint.study.reproduce", "sixpoint.study.summary"}
+
+
+def fit_readers(graph):
+    return sorted(f"{a} imports {b}" for a, targets in graph.items() for b in targets
+                  if (b == FITS or b.startswith(FITS + ".")) and a not in READS_THE_FITS
+                  and not (a == FITS or a.startswith(FITS + ".")))
+
+
+def test_only_the_fits_and_the_face_import_the_fits():
+    assert not fit_readers(study_graph()), fit_readers(study_graph())
+
+
+def test_the_fit_check_can_fail():
+    graph = {"sixpoint.study.simulated.claims": {"sixpoint.study.simulated.fit.forensic"},
+             "sixpoint.study.reproduce": {"sixpoint.study.simulated.fit.forensic"},
+             "sixpoint.study.simulated.fit.variants": {"sixpoint.study.simulated.fit.grid"}}
+    assert fit_readers(graph) == ["sixpoint.study.simulated.claims imports "
+                                  "sixpoint.study.simulated.fit.forensic"]

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sixpoint.study.simulated import forensic
+from sixpoint.study.simulated.fit import forensic
 from sixpoint.study.simulated import mixed_fit as mixed
 
 
@@ -146,7 +146,7 @@ def test_holding_s_fits_the_rig_and_the_pattern_only(best):
 @pytest.mark.parametrize("label", ["forensic_fit", "mixed_joint"])
 def test_a_fitted_rig_is_labelled_with_its_pattern(label):
     """``load_rigs`` and ``load_pattern`` give back the fit: its views, its pattern, its s."""
-    from sixpoint.study.simulated import rig_fit
+    from sixpoint.study.simulated import rig as rig_fit
     row = forensic.load_fit().iloc[0] if label == "forensic_fit" else mixed_joint.load_joint().iloc[0]
     exact = forensic.exact_views(forensic._x(row)[:10], int(row["direction"]))
     np.testing.assert_allclose(rig_fit.load_rigs()[label], exact, atol=1e-4)
@@ -157,7 +157,7 @@ def test_a_fitted_rig_is_labelled_with_its_pattern(label):
 
 
 def test_a_rig_without_a_pattern_says_so():
-    from sixpoint.study.simulated import rig_fit
+    from sixpoint.study.simulated import rig as rig_fit
     with pytest.raises(ValueError, match="without a noise pattern"):
         rig_fit.load_pattern("guess_60cm")
     with pytest.raises(ValueError, match="`label` must be one of"):

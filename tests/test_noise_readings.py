@@ -3,7 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from sixpoint.study.simulated import rig_fit, variants
+from sixpoint.study.simulated import rig
+from sixpoint.study.simulated.fit import grid, variants
 from sixpoint.study.simulated.noise_readings import READINGS, noise_covariance
 
 
@@ -46,20 +47,20 @@ def test_covariance_is_that_of_the_draws(name):
 def test_committed_rig_variants_are_in_step_with_the_scan(tmp_path):
     path = tmp_path / "variants.json"
     variants.write_variants(path)
-    assert json.loads(path.read_text()) == json.loads(rig_fit.VARIANTS_FILE.read_text())
+    assert json.loads(path.read_text()) == json.loads(rig.VARIANTS_FILE.read_text())
 
 
 def test_fingerprints_do_not_see_the_focal_length():
     """Noise-free invariants are projective: the image scale changes nothing."""
-    a = rig_fit.fingerprints(rig_fit.rig_views(focal_px=1100.0)[None])
-    b = rig_fit.fingerprints(rig_fit.rig_views(focal_px=1600.0)[None])
+    a = grid.fingerprints(rig.rig_views(focal_px=1100.0)[None])
+    b = grid.fingerprints(rig.rig_views(focal_px=1600.0)[None])
     assert a.loc[0, "unique_mismatches"] == b.loc[0, "unique_mismatches"]
     assert a.loc[0, "spurious_error"] == pytest.approx(b.loc[0, "spurious_error"], rel=1e-6)
 
 
 def test_object_in_view_constraint():
-    radius = rig_fit.object_in_view_radius(1100.0)
-    views = rig_fit.rig_views(radius_cm=radius)
+    radius = rig.object_in_view_radius(1100.0)
+    views = rig.rig_views(radius_cm=radius)
     # a 50 cm object at that distance spans the 512 px image: 1100 * 50 / radius
     assert 1100.0 * 50 / radius == pytest.approx(512)
     assert np.all((views > 0) & (views < 512))

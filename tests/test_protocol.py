@@ -7,7 +7,7 @@ import pytest
 
 from sixpoint.study.simulated import protocol as ps
 from sixpoint.study.simulated.experiments import exact_views
-from sixpoint.study.simulated.rig_fit import load_rigs
+from sixpoint.study.simulated.rig import load_rigs
 
 
 def test_every_factor_is_crossed():

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from sixpoint.study import paper_tables
-from sixpoint.study.simulated import rig_centres as rc
-from sixpoint.study.simulated import rig_fit
+from sixpoint.study.simulated import rig as rig_registry
+from sixpoint.study.simulated.fit import rig_centres as rc
 
 THETA = np.array([3.0, 9.0, 7.0, 100.0, 20.0, -40.0, 10.0, 10.0, 9.5])
 
@@ -15,9 +15,9 @@ def test_noise_free_residuals_see_only_the_centres():
     """The look-at views the fit uses and the labelled rig's pixel views, at two focal
     lengths, give the same residuals: only the centres enter."""
     overrides = rc.rig_overrides({**dict(zip(rc.PARAMETERS, THETA)), "direction": 1})
-    a = rc.residuals(rig_fit.rig_views(**overrides)[None])
+    a = rc.residuals(rig_registry.rig_views(**overrides)[None])
     b = rc.residuals(rc._look_at_views(THETA[None], 1))
-    c = rc.residuals(rig_fit.rig_views(**{**overrides, "focal_px": 300.0})[None])
+    c = rc.residuals(rig_registry.rig_views(**{**overrides, "focal_px": 300.0})[None])
     np.testing.assert_allclose(a, b, atol=1e-8)
     np.testing.assert_allclose(a, c, atol=1e-8)
 
@@ -38,7 +38,7 @@ def test_in_image_overflow():
 def test_uniqueness_hinge_counts_mismatches():
     """The first guess of the rig has three real roots in every triplet: the three triplets
     the paper prints as unique give positive hinges, the others none."""
-    views = rig_fit.rig_views()
+    views = rig_registry.rig_views()
     spurious, margin = rc._fingerprints(views[None])
     unique = np.array([paper_tables.UNIQUE[t] for t in rc._TRIPLETS])
     assert np.all(margin[0] < 0)
@@ -49,7 +49,7 @@ def test_uniqueness_hinge_counts_mismatches():
 def test_each_uniqueness_fact_weighs_as_the_marks_it_governs():
     """A fact's squared residual counts once per printed mark it governs: the hinge of
     {1,2,3} (Table I's row and Table III's six) weighs seven times that of a Table I row."""
-    views = rig_fit.rig_views()
+    views = rig_registry.rig_views()
     _, margin = rc._fingerprints(views[None])
     unique = np.array([paper_tables.UNIQUE[t] for t in rc._TRIPLETS])
     raw = np.where(unique, np.maximum(0.0, rc.MARGIN - margin[0]),
@@ -89,7 +89,7 @@ def test_labelled_rig_is_the_fit():
     """The ``centres_fit`` rig of data/rig/variants.json has the fitted centres."""
     best = rc.load_fit().iloc[0]
     theta, direction = rc._theta(best), int(best["direction"])
-    views = rig_fit.load_rigs()["centres_fit"]
+    views = rig_registry.load_rigs()["centres_fit"]
     np.testing.assert_allclose(rc.residuals(views[None]),
                                rc.residuals(rc._look_at_views(theta[None], direction)), atol=1e-3)
 
@@ -112,7 +112,7 @@ def test_widening_the_bounds_never_raises_the_best_cost():
 def test_the_committed_optima_are_optima_of_the_current_code(bounds):
     """Least squares from each committed optimum, under the code as it is now, lowers its cost
     by less than the forensic fit's convergence margin (0.1 %)."""
-    from sixpoint.study.simulated import forensic
+    from sixpoint.study.simulated.fit import forensic
     best = rc.load_fit(bounds=bounds).iloc[0]
     box = rc.BOUNDS if bounds == "text" else rc.RELAXED_BOUNDS
     _, cost = rc._solve(rc._theta(best), int(best["direction"]), max_nfev=40, bounds=box)

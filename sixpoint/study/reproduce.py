@@ -6,7 +6,7 @@ checkout, see :func:`sixpoint.study.report.default_output`).
 
 Tables I-V come under one of two :data:`READINGS`: ``fit`` (the default), the study's answer --
 every printed entry beside the value of the rig and the shared noise pattern fitted together to
-Tables I, III and IV (:mod:`sixpoint.study.simulated.forensic`, notebook 10; Tables II and V
+Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`, notebook 10; Tables II and V
 and the asterisks are its predictions) -- written as ``tableN_fit``; and ``plain``, the text's
 plain reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the first
 guess of the rig ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it.
@@ -31,7 +31,7 @@ READINGS = {
 def _fit_table(number):
     def run(bar, out):
         from .report import save_table
-        from .simulated import forensic
+        from .simulated.fit import forensic
         predicted = forensic.predictions(forensic.load_fit().iloc[0])
         table = predicted[predicted["table"] == number].drop(columns="table")
         save_table(table.reset_index(drop=True), f"table{_NUMBER[number]}_fit", digits=6,

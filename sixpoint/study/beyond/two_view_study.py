@@ -91,7 +91,7 @@ def two_view_comparison(triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5), draws=300, rn
 def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5, 1.5, 3.5),
                               draws=300, rng=0, seventh="as_sixth", peer=False):
     """:func:`two_view_comparison` under a noise reading on a labelled rig: the seven points
-    projected by the rig ``rig_label`` (:func:`sixpoint.study.simulated.rig_fit.load_rigs`) at the
+    projected by the rig ``rig_label`` (:func:`sixpoint.study.simulated.rig.load_rigs`) at the
     reading's image scale, and perturbed by ``reading``
     (:class:`sixpoint.study.simulated.protocol.Reading`), one unit draw scaled by each level or a
     fresh one per level as the reading says.  A reading does not say what happens to a
@@ -116,7 +116,7 @@ def two_view_comparison_under(rig_label, reading, triplet=(1, 2, 3), levels=(0.5
     """
     from ..simulated.protocol import views_at
     from ..simulated.rig import nine_view_rig
-    from ..simulated.rig_fit import rig_parameters, variant_overrides
+    from ..simulated.rig import rig_parameters, variant_overrides
 
     points7 = np.vstack([paper_points(), EXTRA_POINT])
     cameras = nine_view_rig(rig_parameters(**variant_overrides(rig_label)))

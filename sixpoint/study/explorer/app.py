@@ -94,7 +94,7 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     radius_cm, focal_px : float, optional
         Override the rig's distance and focal length.
     rig : str
-        A labelled rig of ``data/rig/`` (:func:`sixpoint.study.simulated.rig_fit.load_rigs`).
+        A labelled rig of ``data/rig/`` (:func:`sixpoint.study.simulated.rig.load_rigs`).
     plot : bool
         Also return a figure (:class:`ExplorerFigure`'s matplotlib figure).
 
@@ -117,7 +117,7 @@ def explore(noise=1.5, triplet=(1, 2, 3), protocol="one_draw", radius_cm=None, f
     """
     from ..simulated.noise_readings import READINGS
     from ..simulated.rig import rig_centres
-    from ..simulated.rig_fit import rig_parameters, rig_views, variant_overrides
+    from ..simulated.rig import rig_parameters, rig_views, variant_overrides
 
     if reading is None and protocol not in ("one_draw", "monte-carlo", *READINGS):
         raise ValueError(f"`protocol` must be 'one_draw', 'monte-carlo' or a noise reading "
@@ -397,7 +397,7 @@ def widget():
     import ipywidgets as widgets
 
     from ..simulated.protocol import FACTORS, Reading
-    from ..simulated.rig_fit import load_rigs
+    from ..simulated.rig import load_rigs
 
     factors = ("distribution", "width", "views", "rounding", "points", "fill")
     controls = [widgets.FloatSlider(value=1.5, min=0.5, max=5.5, step=1.0, description="noise"),

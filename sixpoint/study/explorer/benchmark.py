@@ -72,7 +72,7 @@ import ipywidgets as widgets
 from IPython.display import Image, display
 from sixpoint.study.explorer.app import ExplorerFigure, explore, summary
 from sixpoint.study.simulated.protocol import Reading
-from sixpoint.study.simulated.rig_fit import load_rigs
+from sixpoint.study.simulated.rig import load_rigs
 figure = ExplorerFigure()
 def show(noise):
     result = explore(noise, (1, 2, 3), rig=next(iter(load_rigs())),

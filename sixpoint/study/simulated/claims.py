@@ -124,7 +124,7 @@ def claims_table(readings: dict, draws=1000, rng=3) -> pd.DataFrame:
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> rigs = load_rigs()
     >>> t = claims_table({"plain": (rigs["in_view"], "in_view", Reading())}, draws=10)
     >>> t.columns.tolist()
@@ -168,7 +168,7 @@ def practical_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=Non
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> result = practical_verdicts(load_rigs()["in_view"], Reading(), draws=20, rig_label="in_view")
     >>> sorted(result) == sorted(PRACTICAL)
     True
@@ -208,7 +208,7 @@ def set_verdicts(members: pd.DataFrame, rigs: dict, draws=1000, rng=3) -> pd.Dat
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> from sixpoint.study.simulated.protocol import FACTORS
     >>> members = pd.DataFrame([{"rig": "in_view", **Reading().factors()}])
     >>> set_verdicts(members, load_rigs(), draws=20)["claim"].tolist() == list(PRACTICAL)

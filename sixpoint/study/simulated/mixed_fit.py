@@ -34,7 +34,7 @@ import pandas as pd
 
 from ...batch import solve_three_views_batch
 from ..paper_tables import ground_truth, load_paper_table
-from .forensic import (PARAMETERS, _fitted_list, _held_out_list, _split, _x, exact_views,
+from .fit.forensic import (PARAMETERS, _fitted_list, _held_out_list, _split, _x, exact_views,
                        printed_fitted)
 from .protocol.pvalues import _own_two_sided, combined_p, two_sided_p
 
@@ -65,7 +65,7 @@ def simulate(best, s, draws=LIKELIHOOD_DRAWS, rng=0, workers=1) -> dict:
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.forensic import load_fit
+    >>> from sixpoint.study.simulated.fit.forensic import load_fit
     >>> out = simulate(load_fit().iloc[0], 0.0, draws=2)
     >>> out["fitted"].shape, bool(np.allclose(out["fitted"][0], out["fitted"][1]))
     ((2, 17, 3), True)
@@ -150,7 +150,7 @@ def likelihood_profile(best, grid=S_GRID, draws=LIKELIHOOD_DRAWS, rng=0, workers
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.forensic import load_fit
+    >>> from sixpoint.study.simulated.fit.forensic import load_fit
     >>> table = likelihood_profile(load_fit().iloc[0], grid=(0.1,), draws=60)
     >>> table.columns.tolist()
     ['s', 'loglik', 'missing']
@@ -195,7 +195,7 @@ def goodness_of_fit(best, grid=S_GRID, draws=TEST_DRAWS, rng=2, workers=1,
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.forensic import load_fit
+    >>> from sixpoint.study.simulated.fit.forensic import load_fit
     >>> table = goodness_of_fit(load_fit().iloc[0], grid=(0.1,), draws=20)
     >>> table.columns.tolist()
     ['s', 'p_values', 'p_magnitude', 'p_all', 'magnitude_ratio']
@@ -298,7 +298,7 @@ def held_out_bands(best, s, draws=TEST_DRAWS, rng=1, workers=1) -> pd.DataFrame:
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.forensic import load_fit
+    >>> from sixpoint.study.simulated.fit.forensic import load_fit
     >>> table = held_out_bands(load_fit().iloc[0], 0.1, draws=20)
     >>> sorted(table["entry"].unique())
     ['asterisk', 'root count', 'true root', 'value']
@@ -335,7 +335,7 @@ def held_out_on_the_set(best, sizes, draws=TEST_DRAWS, rng=1, workers=1):
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.forensic import load_fit
+    >>> from sixpoint.study.simulated.fit.forensic import load_fit
     >>> bands, combined = held_out_on_the_set(load_fit().iloc[0], [0.05], draws=20)
     >>> combined.columns.tolist()
     ['s', 'p_held_out', 'compatible', 'entries']

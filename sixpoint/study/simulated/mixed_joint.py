@@ -33,7 +33,7 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from ..paper_tables import DATA_DIR
-from .forensic import (_HIGH, _LOW, _PATTERN_BOUND, PARAMETERS, _fitted_list, _in_image,
+from .fit.forensic import (_HIGH, _LOW, _PATTERN_BOUND, PARAMETERS, _fitted_list, _in_image,
                        _overflow, _row, _split, _x, exact_views, load_fit, printed_fitted)
 from .mixed_fit import (LIKELIHOOD_DRAWS, TEST_DRAWS, _realisations, _solved, goodness_of_fit,
                         held_out_on_the_set, likelihood_profile, set_verdicts, size_set,

@@ -41,9 +41,9 @@ import pandas as pd
 from scipy.optimize import least_squares
 from scipy.stats import qmc
 
-from ...batch import solve_three_views_batch
-from .rig import interval_steps
-from ..paper_tables import (DATA_DIR, NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
+from ....batch import solve_three_views_batch
+from ..rig import interval_steps
+from ...paper_tables import (DATA_DIR, NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth, load_paper_table, paper_points)
 
 __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "FIT_FILE",
@@ -93,7 +93,7 @@ _PATTERN_BOUND = 100.0
 _RIDGE = 1.0
 FIT_FILE = DATA_DIR / "rig" / "forensic_fit.json"
 PROFILES_FILE = DATA_DIR / "rig" / "forensic_profiles.csv"
-#: The committed fit's settings (``python -m sixpoint.study.simulated.forensic``).
+#: The committed fit's settings (``python -m sixpoint.study.simulated.fit.forensic``).
 FIT_SETTINGS = {"samples": 4096, "starts": 24, "rng": 0, "max_nfev": 150}
 
 
@@ -550,7 +550,7 @@ def rig_overrides(best) -> dict:
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import rig_views
+    >>> from sixpoint.study.simulated.rig import rig_views
     >>> best = load_fit().iloc[0]
     >>> views = rig_views(**rig_overrides(best))
     >>> theta = _x(best)[:10]
@@ -692,7 +692,7 @@ def load_profiles(path=PROFILES_FILE) -> pd.DataFrame:
 
 
 def main(argv=None) -> int:
-    """``python -m sixpoint.study.simulated.forensic [--samples N] [--starts K]``: the fit,
+    """``python -m sixpoint.study.simulated.fit.forensic [--samples N] [--starts K]``: the fit,
     its relaxed check, their convergence and the profiles, written to ``data/rig/`` (about 25
     minutes on one core).
 
@@ -705,7 +705,7 @@ def main(argv=None) -> int:
     import argparse
 
     from tqdm.auto import tqdm
-    parser = argparse.ArgumentParser(prog="python -m sixpoint.study.simulated.forensic",
+    parser = argparse.ArgumentParser(prog="python -m sixpoint.study.simulated.fit.forensic",
                                      description="The rig and the pattern fitted together.")
     parser.add_argument("--samples", type=int, default=FIT_SETTINGS["samples"])
     parser.add_argument("--starts", type=int, default=FIT_SETTINGS["starts"])

@@ -1,4 +1,4 @@
-"""The nine-view rig inferred from the paper's own fingerprints rather than assumed.
+"""The nine-view rig picked from a grid on Table II and the asterisks, noise-free.
 
 Sec. VI-A.1 fixes only nine positions about 10 degrees apart around a calibration object, the
 intervals shrinking from views 1-3 to 7-9 (the step pattern of ``data/rig/parameters.json``).
@@ -14,71 +14,15 @@ Table II (triplets 4,6,7 and 5,6,7).
 from __future__ import annotations
 
 import itertools
-import json
-import pathlib
 
 import numpy as np
 import pandas as pd
 
-from ...batch import solve_three_views_batch
-from ..paper_tables import DATA_DIR, UNIQUE, ground_truth, paper_points, printed_spurious
-from .rig import load_rig_parameters, nine_view_rig
-from ...simulation import project
+from ....batch import solve_three_views_batch
+from ...paper_tables import UNIQUE, ground_truth, printed_spurious
+from ..rig import object_in_view_radius, rig_views
 
-__all__ = ["VARIANTS_FILE", "object_in_view_radius",
-           "rig_parameters", "rig_views",
-           "fingerprints", "scan", "sensitivity",
-           "load_rigs", "variant_overrides", "load_pattern"]
-
-_OBJECT_CM = 50.0
-#: The rigs beside the first guess (``data/rig/parameters.json``), as overrides of it; generated
-#: by :func:`sixpoint.study.simulated.variants.write_variants` from :func:`scan` and the committed
-#: fits (checked by the tests).
-VARIANTS_FILE = DATA_DIR / "rig" / "variants.json"
-_FITTED_KEYS = ("focal_px", "radius_cm", "elevation_deg", "first_azimuth_deg", "direction")
-#: The keys of a variant that describe it or its fitted noise, not the rig.
-_NOT_RIG = ("description", "pattern_px", "independent_px")
-
-
-def object_in_view_radius(focal_px: float, image_px: int = 512) -> float:
-    """The smallest camera distance (cm) at which a 50 cm object fits in the image.
-
-    Examples
-    --------
-    >>> round(object_in_view_radius(1100.0), 1)
-    107.4
-    """
-    return _OBJECT_CM / 2 * focal_px / (image_px / 2)
-
-
-def rig_parameters(**overrides) -> dict:
-    """The committed rig's parameters with ``overrides`` (any key of
-    ``data/rig/parameters.json``, and ``direction`` -1 to run the arc backwards), the direction
-    folded into the azimuth steps: what :func:`sixpoint.study.simulated.rig.nine_view_rig` and
-    :func:`sixpoint.study.simulated.rig.rig_centres` take.
-
-    Examples
-    --------
-    >>> rig_parameters(direction=-1)["azimuth_steps_deg"][:2]
-    [-11.0, -11.0]
-    """
-    parameters = {**load_rig_parameters(), **overrides}
-    parameters.pop("label", None), parameters.pop("description", None)
-    direction = parameters.pop("direction", 1)
-    parameters["azimuth_steps_deg"] = [direction * s for s in parameters["azimuth_steps_deg"]]
-    return parameters
-
-
-def rig_views(**overrides) -> np.ndarray:
-    """Exact views (9, 6, 2) of the six points through the committed rig with ``overrides``
-    (:func:`rig_parameters`).
-
-    Examples
-    --------
-    >>> rig_views().shape
-    (9, 6, 2)
-    """
-    return project(nine_view_rig(rig_parameters(**overrides)), paper_points())
+__all__ = ["fingerprints", "scan", "sensitivity"]
 
 
 def fingerprints(views_batch) -> pd.DataFrame:
@@ -177,68 +121,3 @@ def sensitivity(best: dict, azimuth_step=5.0, focal_factor=1.15, elevation_step=
     table = fingerprints(views)
     table.insert(0, "change", [name for name, _ in moves])
     return table
-
-
-def load_rigs(path=VARIANTS_FILE) -> dict:
-    """Every labelled rig's exact views (9, 6, 2): the first guess and the variants.
-
-    Examples
-    --------
-    >>> rigs = load_rigs()
-    >>> list(rigs), rigs["guess_60cm"].shape
-    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit', 'mixed_joint'], (9, 6, 2))
-    """
-    labels = [load_rig_parameters()["label"], *json.loads(pathlib.Path(path).read_text())]
-    return {label: rig_views(**variant_overrides(label, path)) for label in labels}
-
-
-def variant_overrides(label: str, path=VARIANTS_FILE) -> dict:
-    """The overrides of the first guess's parameters that make the labelled rig (``{}`` for the
-    guess itself).
-
-    Examples
-    --------
-    >>> variant_overrides("in_view")
-    {'radius_cm': 107.4}
-    """
-    variants = json.loads(pathlib.Path(path).read_text())
-    if label == load_rig_parameters()["label"]:
-        return {}
-    if label not in variants:
-        raise ValueError(f"`rig` must be one of {[load_rig_parameters()['label'], *variants]}, "
-                         f"got {label!r}")
-    return {k: v for k, v in variants[label].items() if k not in _NOT_RIG}
-
-
-def load_pattern(label: str, path=VARIANTS_FILE) -> dict:
-    """The noise fitted together with a labelled rig: ``pattern`` (6, 2), the offsets of the six
-    points in pixels per unit of k at the rig's image scale (a 50 cm object across the image),
-    shared by the nine views, and ``independent`` s, the size of each view's own part
-    (view v at level k is its exact projection plus k (pattern + s Z_v), Z_v standard
-    normal; 0 for the shared fit).
-
-    Raises
-    ------
-    ValueError
-        If ``label`` is not a labelled rig, or is one fitted without a pattern.
-
-    Examples
-    --------
-    >>> fitted = load_pattern("mixed_joint")
-    >>> fitted["pattern"].shape, fitted["independent"] > 0, load_pattern("forensic_fit")["independent"]
-    ((6, 2), True, 0.0)
-    >>> load_pattern("in_view")
-    Traceback (most recent call last):
-    ...
-    ValueError: `label` 'in_view' is a rig fitted without a noise pattern; the rigs with one: ['forensic_fit', 'mixed_joint']
-    """
-    variants = json.loads(pathlib.Path(path).read_text())
-    with_pattern = [name for name, v in variants.items() if "pattern_px" in v]
-    if label not in variants and label != load_rig_parameters()["label"]:
-        raise ValueError(f"`label` must be one of {[load_rig_parameters()['label'], *variants]}, "
-                         f"got {label!r}")
-    if label not in with_pattern:
-        raise ValueError(f"`label` {label!r} is a rig fitted without a noise pattern; the rigs "
-                         f"with one: {with_pattern}")
-    return {"pattern": np.reshape(variants[label]["pattern_px"], (6, 2)),
-            "independent": float(variants[label]["independent_px"])}

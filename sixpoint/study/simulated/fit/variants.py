@@ -1,9 +1,11 @@
 """The labelled rigs of ``data/rig/variants.json``, generated: each the first guess's parameters
-overridden by a scan or a committed fit, the fitted patterns beside their rigs.
+overridden by the grid scan or a committed fit, the fitted patterns beside their rigs.
 
-:mod:`.rig_fit` reads the file (:func:`.rig_fit.load_rigs`, :func:`.rig_fit.load_pattern`); this
-module writes it from the fits above it (:mod:`.rig_centres`, :mod:`.forensic`,
-:mod:`.mixed_joint`), so that the readers below need none of them.
+:mod:`sixpoint.study.simulated.rig` reads the file (``load_rigs``, ``load_pattern``).
+This module writes it from the fits beside it (:mod:`.grid`, :mod:`.rig_centres`,
+:mod:`.forensic`), so that the readers need none of them.
+The rig fitted with a shared and a per-view part comes from the mixed model's likelihood fit.
+That fit's code is in the commit history; only its best run stays, in ``data/rig/mixed_fit.json``.
 """
 
 from __future__ import annotations
@@ -11,22 +13,41 @@ from __future__ import annotations
 import json
 import pathlib
 
-from . import forensic, mixed_joint, rig_centres
-from .rig import load_rig_parameters
-from .rig_fit import _FITTED_KEYS, VARIANTS_FILE, object_in_view_radius, scan
+import pandas as pd
 
-__all__ = ["variant_parameters", "write_variants"]
+from ...paper_tables import DATA_DIR
+from ..rig import _FITTED_KEYS, VARIANTS_FILE, load_rig_parameters, object_in_view_radius
+from . import forensic, rig_centres
+from .grid import scan
+
+__all__ = ["MIXED_FILE", "load_mixed_best", "variant_parameters", "write_variants"]
+
+#: The mixed model's committed runs, best first (the model's code is in the commit history).
+MIXED_FILE = DATA_DIR / "rig" / "mixed_fit.json"
+
+
+def load_mixed_best(path=MIXED_FILE) -> pd.Series:
+    """The best run of the mixed model's likelihood fit: the rig (:data:`.forensic.PARAMETERS`),
+    ``pattern`` (12 numbers), ``direction`` and ``s``, the size of each view's own noise.
+
+    Examples
+    --------
+    >>> best = load_mixed_best()
+    >>> len(best["pattern"]), bool(best["s"] > 0)
+    (12, True)
+    """
+    return pd.Series(json.loads(pathlib.Path(path).read_text())["runs"][0])
 
 
 def variant_parameters() -> dict:
-    """The rigs beside the first guess: ``in_view`` (the guess moved back until a 50 cm object
-    fits in the image), ``scan_best`` (the best of :func:`.rig_fit.scan`), ``centres_fit`` (the
-    camera centres fitted to Table II and the uniqueness facts, :mod:`.rig_centres`),
-    ``forensic_fit`` (the rig fitted together with one shared noise pattern to Tables I, III
-    and IV, :mod:`.forensic`) and ``mixed_joint`` (the rig fitted
-    together with a shared pattern and the size of an independent part per view, by the mixed
-    model's likelihood, :mod:`.mixed_joint`), as labelled overrides; the
-    two fitted with a pattern carry it (``pattern_px``, :func:`.rig_fit.load_pattern`).
+    """The rigs beside the first guess, as labelled overrides of it.
+
+    ``in_view`` is the guess moved back until a 50 cm object fits in the image.  ``scan_best``
+    is the best rig of :func:`.grid.scan`.  ``centres_fit`` has the camera centres fitted to
+    Table II and the asterisks (:mod:`.rig_centres`).  ``forensic_fit`` is the rig fitted with
+    one shared noise pattern to Tables I, III and IV (:mod:`.forensic`).  ``mixed_joint`` is the
+    rig fitted with a shared pattern and a per-view part (:func:`load_mixed_best`).  The two
+    fitted with a pattern carry it (``pattern_px``).
 
     Examples
     --------
@@ -35,30 +56,32 @@ def variant_parameters() -> dict:
     """
     guess = load_rig_parameters()
     best = scan().iloc[0]
-    shared, joint = forensic.load_fit().iloc[0], mixed_joint.load_joint().iloc[0]
+    shared, joint = forensic.load_fit().iloc[0], load_mixed_best()
     return {
         "in_view": {"description": "the first guess at the smallest distance at which a 50 cm "
                     "object fits in the 512 px image",
                     "radius_cm": round(object_in_view_radius(guess["focal_px"]), 1)},
-        "scan_best": {"description": "the rig of sixpoint.study.simulated.rig_fit.scan's grid that best "
-                      "reproduces the asterisks and Table II's spurious roots (noise-free)",
+        "scan_best": {"description": "the rig of sixpoint.study.simulated.fit.grid.scan's grid "
+                      "that best reproduces the asterisks and Table II's spurious roots "
+                      "(noise-free)",
                       **{k: (int(best[k]) if k == "direction" else float(best[k]))
                          for k in _FITTED_KEYS}},
         "centres_fit": {"description": "the camera centres fitted by least squares to Table II's "
                         "spurious roots and the uniqueness facts, within the text's constraints "
-                        "(sixpoint.study.simulated.rig_centres; a 50 cm object fills the image)",
+                        "(sixpoint.study.simulated.fit.rig_centres; a 50 cm object fills the "
+                        "image)",
                         **rig_centres.rig_overrides(rig_centres.load_fit().iloc[0])},
         "forensic_fit": {"description": "the rig fitted together with one noise pattern shared by "
                          "the nine views and scaled by k to Tables I, III and IV, within the "
-                         "text's bounds (sixpoint.study.simulated.forensic; the circle tilted, "
-                         "its normal the cameras' up; a 50 cm object fills the image)",
+                         "text's bounds (sixpoint.study.simulated.fit.forensic; the circle "
+                         "tilted, its normal the cameras' up; a 50 cm object fills the image)",
                          **forensic.rig_overrides(shared),
                          **_fitted_pattern(shared, 0.0)},
         "mixed_joint": {"description": "the rig fitted together with one noise pattern shared by "
                         "the nine views and the size of an independent part per view, both "
                         "scaled by k, by the mixed model's likelihood of Tables I, III and IV, "
-                        "within the text's bounds (sixpoint.study.simulated.mixed_joint's best "
-                        "run; a 50 cm object fills the image)",
+                        "within the text's bounds (the best run of data/rig/mixed_fit.json; the "
+                        "model's code is in the commit history; a 50 cm object fills the image)",
                         **forensic.rig_overrides(joint),
                         **_fitted_pattern(joint, float(joint["s"]))},
     }

@@ -8,7 +8,7 @@ import pathlib
 import sys
 
 from ...report import FIGURES_DIR
-from ..rig_fit import load_rigs
+from ..rig import load_rigs
 from .confidence import CONFIDENCE_FILE, CONFIRM_DRAWS, confirm, distinct_readings
 from .search import SEARCH_DRAWS, SEARCH_FILE, SEARCH_SEED, format_search, search
 

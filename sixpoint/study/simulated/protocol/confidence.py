@@ -114,7 +114,7 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> from sixpoint.study.simulated.protocol import Reading, search
     >>> first = search({"in_view": load_rigs()["in_view"]}, [Reading()], draws=10).assign(p_all=0.1)
     >>> again = confirm(first, load_rigs(), draws=20)

@@ -111,7 +111,7 @@ def views_at(rig_views_, rig_label, fill) -> np.ndarray:
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> v = views_at(load_rigs()["in_view"], "in_view", 0.5)
     >>> bool(np.ptp(v) < np.ptp(load_rigs()["in_view"]))
     True
@@ -121,7 +121,7 @@ def views_at(rig_views_, rig_label, fill) -> np.ndarray:
 
 @functools.cache
 def _rig_scale(label):
-    from ..rig_fit import rig_parameters, variant_overrides
+    from ..rig import rig_parameters, variant_overrides
     parameters = rig_parameters(**variant_overrides(label))
     return parameters["radius_cm"], parameters["focal_px"]
 

@@ -28,7 +28,7 @@ def search(rigs: dict, readings=None, draws=200, rng=0, workers=1, progress=None
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> table = search({"in_view": load_rigs()["in_view"]}, [Reading()], draws=10)
     >>> table.loc[0, "rig"], table.loc[0, "distribution"], float(table.loc[0, "fill"])
     ('in_view', 'uniform', 1.0)
@@ -144,7 +144,7 @@ def validate(rows: pd.DataFrame, rigs: dict, draws=1000, rng=1, workers=1) -> pd
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> rows = pd.DataFrame([{"rig": "in_view", **Reading().factors()}])
     >>> validate(rows, load_rigs(), draws=10)["p_validation"].between(0, 1).all()
     np.True_

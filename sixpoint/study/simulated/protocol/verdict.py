@@ -22,7 +22,7 @@ def entry_bands(rig_views_, rig_label, reading, draws=1000, rng=2, workers=1) ->
 
     Examples
     --------
-    >>> from sixpoint.study.simulated.rig_fit import load_rigs
+    >>> from sixpoint.study.simulated.rig import load_rigs
     >>> from sixpoint.study.simulated.protocol import Reading
     >>> bands = entry_bands(load_rigs()["in_view"], "in_view", Reading(), draws=20)
     >>> bands.groupby("table").size().to_dict()
