@@ -10,8 +10,7 @@ from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
 from ..report import significant
 
-__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles",
-           "plot_independent_part"]
+__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -228,48 +227,5 @@ def plot_profiles(profiles, best=None):
     for ax in axes.ravel()[len(names):]:
         ax.remove()
     figure.suptitle("Profiles of the rig fit (cost with one parameter held)", fontsize=10)
-    figure.tight_layout()
-    return figure
-
-
-def plot_independent_part(likelihood, test, level=0.05):
-    """The mixed model's evidence on the size s of the independent part: left, the synthetic
-    log-likelihood below its maximum (clipped at -100); right, the calibrated test's p-values
-    with ``level`` and the sizes it does not reject shaded.
-
-    ``likelihood``: :func:`sixpoint.study.simulated.mixed_fit.likelihood_profile`; ``test``:
-    :func:`sixpoint.study.simulated.mixed_fit.goodness_of_fit`.
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> lik = pd.DataFrame({"s": [0.01, 0.1, 1.0], "loglik": [-500.0, 3.0, -20.0]})
-    >>> test = pd.DataFrame({"s": [0.01, 0.1, 1.0], "p_values": [0.001, 0.5, 0.9],
-    ...                      "p_magnitude": [0.5, 0.3, 0.002], "p_all": [0.001, 0.4, 0.002]})
-    >>> [ax.get_xscale() for ax in plot_independent_part(lik, test).axes]
-    ['log', 'log']
-    """
-    figure, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
-    relative = np.maximum(likelihood["loglik"] - likelihood["loglik"].max(), -100.0)
-    left.plot(likelihood["s"], relative, "o-", markersize=3)
-    left.axhline(-1.92, color="grey", lw=0.8, ls="--", label="95 % likelihood-ratio interval")
-    left.set_xscale("log")
-    left.set_xlabel("s (px per unit of k)")
-    left.set_ylabel("log-likelihood - maximum (clipped at -100)")
-    left.set_title("Synthetic likelihood of the 51 fitted values", fontsize=9)
-    left.legend(fontsize=7)
-    for column, label in (("p_values", "each value (combined)"),
-                          ("p_magnitude", "magnitude"), ("p_all", "all (calibrated)")):
-        right.plot(test["s"], test[column], "o-", markersize=3, label=label)
-    member = test["s"][test["p_all"] > level]
-    if len(member):
-        right.axvspan(member.min(), member.max(), color="tab:green", alpha=0.12,
-                      label="not rejected")
-    right.axhline(level, color="grey", lw=0.8, ls="--")
-    right.set_xscale("log"), right.set_yscale("log")
-    right.set_xlabel("s (px per unit of k)")
-    right.set_ylabel("two-sided p")
-    right.set_title("Calibrated test of the same values", fontsize=9)
-    right.legend(fontsize=7)
     figure.tight_layout()
     return figure
