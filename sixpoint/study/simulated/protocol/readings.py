@@ -131,7 +131,8 @@ def simulate(views, reading, draws=200, rng=0, workers=1) -> dict:
     reading's scale (the views are taken as they are; see :func:`scaled_views`).
 
     Returns a dict of arrays over the realisations: ``one`` (draws, 7, 3) and ``two`` (draws, 4, 3)
-    closest solutions, ``two_counts`` (draws, 4), ``noise`` (draws, 3, 6, 3) and
+    closest solutions, ``two_counts`` (draws, 4), ``two_roots`` (draws, 4, 3, 3) every real
+    root of Table II's triplets (sorted by alpha, NaN padded), ``noise`` (draws, 3, 6, 3) and
     ``noise_unique`` (draws, 3, 6), ``one_unique`` (draws, 7).
 
     Examples
@@ -167,6 +168,7 @@ def simulate_many(views, readings, draws=200, rng=0, workers=1) -> list:
                                      workers=workers)
     shape = problems.shape[:3]
     closest = result.closest(_truth()).reshape(shape + (3,))
+    roots = result.invariants.reshape(shape + (3, 3))
     counts = result.counts.reshape(shape)
     index = {label: j for j, label in enumerate(labels)}
     one = [index["one_two", t, _TABLE_I_LEVEL] for t in TABLE_I_TRIPLETS]
@@ -174,8 +176,8 @@ def simulate_many(views, readings, draws=200, rng=0, workers=1) -> list:
     noise_index = np.array([[index["noise", t, k] for k in NOISE_LEVELS]
                             for t in TABLE_NOISE_TRIPLETS])
     return [{"one": c[:, one], "one_unique": n[:, one] == 1, "two": c[:, two],
-             "two_counts": n[:, two], "noise": c[:, noise_index],
-             "noise_unique": n[:, noise_index] == 1} for c, n in zip(closest, counts)]
+             "two_counts": n[:, two], "two_roots": r[:, two], "noise": c[:, noise_index],
+             "noise_unique": n[:, noise_index] == 1} for c, n, r in zip(closest, counts, roots)]
 
 
 @functools.cache
