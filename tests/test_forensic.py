@@ -133,3 +133,24 @@ def test_the_explorer_opens_on_the_sets_most_compatible_member():
     rig, levels = STUDY_READING
     assert (top["rig"], *(top[f] for f in ps.FACTORS)) == (rig, *levels)
     assert PLAIN_READING[1] == tuple(getattr(ps.Reading(levels="scaled"), f) for f in ps.FACTORS)
+
+
+def test_each_held_out_group_has_a_baseline_under_the_same_rule():
+    """Table II's true roots: the printed row 4,5,6 of Table I agrees on 7 of the 9 values
+    within the fit's tolerance (gamma of 4,6,7 and 5,6,7 miss), the fit on all 9."""
+    best = forensic.load_fit().iloc[0]
+    table = forensic.held_out_verdicts(forensic.predictions(best), forensic.fit_summary(best))
+    table = table.set_index("held out")
+    row = table.loc["Table II, the true roots (4,6,7 5,6,7 4,5,7)"]
+    assert (row["agree"], row["baseline agrees"], row["fit beats baseline"]) == ("9 of 9", "7 of 9",
+                                                                                True)
+    from sixpoint.study.paper_tables import load_paper_table
+    printed = load_paper_table(2)
+    tolerance = float(row["rule"].split()[-1])
+    shared = np.array(forensic._printed()[0]["4,5,6"])
+    roots = printed[printed["triplet"].isin(["4,6,7", "5,6,7", "4,5,7"])]
+    roots = roots[np.linalg.norm(roots[["alpha", "beta", "gamma"]] - shared, axis=1) < 0.1]
+    hits = np.abs(roots[["alpha", "beta", "gamma"]].to_numpy() - shared) <= tolerance
+    assert f"{int(hits.sum())} of {hits.size}" == row["baseline agrees"]
+    # a baseline as good as the fit is not beaten
+    assert not table.loc["asterisks of Table V", "fit beats baseline"]

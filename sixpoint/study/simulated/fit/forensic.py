@@ -1,13 +1,13 @@
-"""The paper's experiment recovered: the rig and one noise pattern fitted together to every
-printed entry of Tables I, III and IV, and the entries the fit never saw predicted from it.
+"""The rig and one noise pattern fitted together to every printed entry of Tables I, III and IV,
+and the entries the fit never saw predicted from it, each beside a baseline that needs no fit.
 
-Under a reading in which one perturbation pattern is shared by the nine images and scaled by
-the noise level k (the couplings the crossed search of :mod:`.protocol` identifies), the printed
-Tables I, III and IV are a deterministic function of the nine camera centres and of that
-pattern: views + k P, P the same 6 x 2 pixel offsets in every image.  No Monte Carlo is needed
-to ask whether some rig and some pattern give the printed numbers: least squares answers it
-(:func:`fit`), and everything not fitted -- Table II's roots and root counts, Table V, every
-asterisk -- then tests the answer (:func:`predictions`).
+Suppose one perturbation pattern is shared by the nine images and scaled by the noise level k.
+Then the printed Tables I, III and IV are a deterministic function of the nine camera centres
+and of that pattern: views + k P, with P the same 6 x 2 pixel offsets in every image.  Least
+squares then asks whether some rig and some pattern give the printed numbers (:func:`fit`); no
+Monte Carlo is needed.  Everything not fitted -- Table II's roots and root counts, Table V, every
+asterisk -- tests the answer (:func:`predictions`, :func:`held_out_verdicts`).  What the printed
+numbers can identify at the optimum is measured in :mod:`.identifiability`.
 
 The rig follows the text of Sec. VI-A.1, each bound beside its words (:data:`TEXT_BOUNDS`):
 
@@ -51,7 +51,7 @@ __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "F
            "exact_views", "fitted_problems", "printed_fitted", "residuals", "fit", "profiles",
            "converge", "on_bounds", "predictions", "rig_overrides", "write_fit", "load_fit",
            "load_convergence", "load_profiles", "pattern_table", "fit_summary",
-           "held_out_verdicts", "main"]
+           "held_out_verdicts", "BASELINES", "main"]
 
 #: The rig's parameters, in order (the direction of travel along the arc is fitted both ways).
 PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "tilt_deg",
@@ -724,46 +724,83 @@ if __name__ == "__main__":
 
 
 def held_out_verdicts(predicted: pd.DataFrame, summary: dict) -> pd.DataFrame:
-    """What the fit predicts for what it never saw, group by group, each with its rule: a
-    predicted value agrees when it lies within the fit's own accuracy on the fitted entries
-    (its largest residual) of the printed one, a spurious root when it lies within 10 % of it,
-    an asterisk or a root count when it is the same.
+    """What the fit predicts for what it never saw, group by group, each with its rule and a
+    baseline that needs no fit, judged by the same rule.
+
+    A predicted value agrees when it lies within the fit's own accuracy on the fitted entries
+    (its largest residual) of the printed one.  A spurious root agrees when it lies within 10 %
+    of it, an asterisk or a root count when it is the same.  The baselines (:data:`BASELINES`):
+    for Table II's true roots, Table I's printed row 4,5,6, a fitted triplet that shares two
+    views with each of them; for Table V, the better of the truth and Table IV's printed value
+    at the same level (both named when they tie); for the root counts, one real root (as Table I marks 4,5,6); for the
+    asterisks, no asterisk anywhere; for the spurious roots, no prediction.  ``fit beats
+    baseline`` is True when the fit agrees on more entries than the baseline.
 
     Examples
     --------
     >>> best = load_fit().iloc[0]
     >>> table = held_out_verdicts(predictions(best), fit_summary(best))
     >>> table.columns.tolist()
-    ['held out', 'rule', 'agree']
+    ['held out', 'rule', 'agree', 'baseline', 'baseline agrees', 'fit beats baseline']
+    >>> table.set_index("held out")["fit beats baseline"].tolist()
+    [True, True, False, False, False, False]
     """
     tolerance = max(PRINTED_ROUNDING, summary["largest_residual"])
     p = predicted
     groups = []
 
-    def add(name, rule, agree):
-        agree = np.asarray(agree, bool)
+    def add(name, rule, agree, baseline, baseline_agree):
+        agree, baseline_agree = np.asarray(agree, bool), np.asarray(baseline_agree, bool)
         groups.append({"held out": name, "rule": rule,
-                       "agree": f"{int(agree.sum())} of {int(agree.size)}"})
+                       "agree": f"{int(agree.sum())} of {int(agree.size)}",
+                       "baseline": baseline,
+                       "baseline agrees": f"{int(baseline_agree.sum())} of {int(agree.size)}",
+                       "fit beats baseline": bool(agree.sum() > baseline_agree.sum())})
 
+    one, noise = _printed()
     five = p[p["table"] == "V"]
+    levels = five["row"].map(lambda r: NOISE_LEVELS.index(float(r[2:]))).to_numpy()
+    column = five["invariant"].map({"alpha": 0, "beta": 1, "gamma": 2}).to_numpy()
+    candidates = {BASELINES["V"][0]: ground_truth()[column],
+                  BASELINES["V"][1]: noise["IV"][levels, column]}
+    hits = {name: np.abs(five["printed"].to_numpy() - value) <= tolerance
+            for name, value in candidates.items()}
+    most = max(int(h.sum()) for h in hits.values())
+    best_names = [n for n, h in hits.items() if int(h.sum()) == most]
     add("Table V, every value", f"within {tolerance:.1e}",
-        np.abs(five["difference"]) <= tolerance)
+        np.abs(five["difference"]) <= tolerance, " or ".join(best_names), hits[best_names[0]])
     two = p[p["table"] == "II"]
     true_roots = two[(two["root"] == 1) & (two["row"] != "4,5,6")]
+    shared = one["4,5,6"][true_roots["invariant"].map({"alpha": 0, "beta": 1, "gamma": 2})]
     add("Table II, the true roots (4,6,7 5,6,7 4,5,7)", f"within {tolerance:.1e}",
-        np.abs(true_roots["difference"]) <= tolerance)
+        np.abs(true_roots["difference"]) <= tolerance, BASELINES["II"],
+        np.abs(true_roots["printed"].to_numpy() - shared) <= tolerance)
     spurious = two[two["root"] > 1]
     with np.errstate(invalid="ignore"):
         relative = np.abs(spurious["difference"]) / np.abs(spurious["printed"])
-    add("Table II, the spurious roots", "within 10 %", np.nan_to_num(relative, nan=np.inf) <= 0.1)
+    add("Table II, the spurious roots", "within 10 %", np.nan_to_num(relative, nan=np.inf) <= 0.1,
+        BASELINES["spurious"], np.zeros(len(spurious), bool))
     rows = two.drop_duplicates("row")
     printed_counts = load_paper_table(2)["triplet"].value_counts()
     add("Table II, the number of real roots", "the same",
-        [printed_counts[r] == c for r, c in zip(rows["row"], rows["predicted_count"])])
+        [printed_counts[r] == c for r, c in zip(rows["row"], rows["predicted_count"])],
+        BASELINES["counts"], [printed_counts[r] == 1 for r in rows["row"]])
     for tables, name in ((("I", "III", "IV"), "asterisks of Tables I, III, IV"),
                          (("V",), "asterisks of Table V")):
         marked = p[p["table"].isin(tables) & p["printed_unique"].notna()]
         marked = marked[~((marked["table"] == "I") & (marked["row"] == "1,3,5"))]
         marked = marked.drop_duplicates(["table", "row"])
-        add(name, "the same", marked["printed_unique"].astype(bool) == marked["predicted_unique"])
+        printed = marked["printed_unique"].astype(bool)
+        add(name, "the same", printed == marked["predicted_unique"], BASELINES["asterisks"],
+            ~printed)
     return pd.DataFrame.from_records(groups)
+
+
+#: The predictions that need no fit, beside each held-out group of :func:`held_out_verdicts`.
+BASELINES = {
+    "V": ("the truth", "Table IV's printed value at the same level"),
+    "II": "Table I's printed row 4,5,6 (fitted; it shares two views with each triplet)",
+    "spurious": "no prediction",
+    "counts": "one real root (as Table I marks 4,5,6)",
+    "asterisks": "no asterisk",
+}
