@@ -117,8 +117,21 @@ def test_verdict_words_are_the_documented_ones():
     assert {entries._verdict(p, k) for p in (True, False) for k in (0, 1)} == set(entries.VERDICTS)
 
 
-def test_reading_words_name_rigs_in_words():
-    words = entries.reading_words(FEW)
-    assert "the rig set in advance" in words[0]
-    assert words[1].startswith("The readings not ruled out: 2")
-    assert "scan_best" not in " ".join(words)
+def test_fit_values_are_the_fits_own_predictions():
+    """The committed rig and pattern give the values the fit itself predicts."""
+    from sixpoint.study.simulated.fit import forensic
+    best = forensic.load_fit().iloc[0]
+    theirs = forensic.predictions(best)
+    mine = entries.fit_values()
+    values = mine[mine["column"].isin(["alpha", "beta", "gamma"])
+                  & ~mine["row"].isin(["mean", "sigma", "sigma/mean"])]
+    for (table, row, column, root), fit in zip(
+            values[["table", "row", "column", "root"]].itertuples(index=False), values["fit"]):
+        rank = {"": 1, "true": 1}.get(root)
+        pick = theirs[(theirs["table"] == table) & (theirs["row"] == row)
+                      & (theirs["invariant"] == column)]
+        if rank is None:
+            continue                                          # spurious: matched differently
+        assert abs(pick[pick["root"] == rank]["predicted"].iloc[0] - fit) < 1e-5
+    summary = forensic.fit_summary(best, theirs)
+    assert abs(entries.fit_tolerance(mine) - summary["largest_residual"]) < 1e-5

@@ -9,8 +9,8 @@ columns.  Beside each printed number stand three things:
 * the envelope of the 95 % bands of every reading not ruled out (the members of the
   confidence set, each on its own rig), and how many of those bands hold the printed number;
 * the value of the rig and the noise pattern fitted together to Tables I, III and IV
-  (:mod:`sixpoint.study.simulated.fit.forensic`), said to be fitted where the fit saw the entry
-  and predicted where it did not.
+  (notebook 10; its rig and pattern as committed in the rig registry), said to be fitted where
+  the fit saw the entry and predicted where it did not.
 
 Each entry gets one word of :data:`VERDICTS`.  Bands are rounded to two significant digits of
 their width, the digits a thousand realisations determine, so the output is the same on every
@@ -24,15 +24,14 @@ import functools
 import numpy as np
 import pandas as pd
 
-from ..labels import rig_name
 from ..paper_tables import (NOISE_LEVELS, PAPER_DIR, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth)
 from ..report import significant
 from .protocol import Reading, simulate, views_at
 
 __all__ = ["PLAIN", "PLAIN_RIG", "VERDICTS", "COLUMNS", "printed_values", "entry_samples",
-           "reading_bands", "set_members", "fit_values", "printed_entries", "entries_summary",
-           "reading_words"]
+           "reading_bands", "set_members", "FIT_RIG", "fit_values", "fit_tolerance",
+           "printed_entries", "entries_summary"]
 
 #: The plain reading of the text: independent U(-k, k) on every coordinate of every point,
 #: one draw per view scaled by k (:data:`sixpoint.study.labels.PLAIN_READING`).  Entry by
@@ -64,6 +63,8 @@ _NOISE_TABLES = ("III", "IV", "V")
 _SUMMARY_ROWS = ("mean", "sigma", "sigma/mean")
 #: The agreement rule for a predicted spurious root (as the fit's own held-out verdicts).
 _SPURIOUS_TOLERANCE = 0.1
+#: Half a unit of the sixth decimal, the precision Tables I-V print their values to.
+_PRINTED_ROUNDING = 5e-7
 
 
 def _label(triplet) -> str:
@@ -289,11 +290,38 @@ def set_members() -> tuple:
                  for _, row in table.iterrows())
 
 
+#: The rig fitted together with one noise pattern to Tables I, III and IV, as committed in the
+#: rig registry (:func:`~sixpoint.study.simulated.rig.load_pattern`).
+FIT_RIG = "forensic_fit"
+
+
+def _fit_solutions():
+    """The shared fit's experiment: every triplet of Tables I-V at its level, solved on the
+    fitted rig's exact views plus k times the fitted pattern.  Returns (problem key -> index,
+    BatchSolutions)."""
+    from ...batch import solve_three_views_batch
+    from .rig import load_pattern, load_rigs
+    views = load_rigs()[FIT_RIG]
+    pattern = load_pattern(FIT_RIG)["pattern"]
+    keys = [("I", t, 1.5) for t in TABLE_I_TRIPLETS]
+    keys += [("II", t, 1.5) for t in TABLE_II_TRIPLETS]
+    keys += [(table, t, k) for table, t in zip(_NOISE_TABLES, ((1, 2, 3), (4, 5, 6), (7, 8, 9)))
+             for k in NOISE_LEVELS]
+    problems = np.stack([views[[v - 1 for v in t]] + k * pattern for _, t, k in keys])
+    return {key: i for i, key in enumerate(keys)}, solve_three_views_batch(problems)
+
+
 def fit_values() -> pd.DataFrame:
     """The shared fit's value of every printed entry (the rows of :func:`printed_values` with
     ``fit`` and ``fit_role``): ``fitted`` for Tables I, III and IV, which it saw (and Table
     II's row 4,5,6, which is Table I's), ``predicted`` for Tables II and V; the d, mean and
-    sigma rows computed from its values as the paper computes them from its own.
+    sigma rows computed from its values as the paper computes them from its own.  Where the
+    fit has three real roots, its two spurious ones stand beside the printed two in increasing
+    alpha, as the Monte Carlo bands order them.
+
+    The fit is the committed rig and pattern of :data:`FIT_RIG` (``data/rig/variants.json``,
+    written from ``data/rig/forensic_fit.json``); the tests check its values against the
+    fit's own predictions.
 
     Examples
     --------
@@ -301,15 +329,15 @@ def fit_values() -> pd.DataFrame:
     >>> fit.groupby("fit_role").size().to_dict()
     {'fitted': 126, 'predicted': 57}
     """
-    from .fit import forensic
-    predicted = forensic.predictions(forensic.load_fit().iloc[0])
-    printed = printed_values()
+    index, result = _fit_solutions()
     truth = ground_truth()
+    closest = result.closest(truth)
+    printed = printed_values()
     value = {}
-    for table in ("I", *_NOISE_TABLES):
-        rows = predicted[predicted["table"] == table]
-        for _, r in rows.iterrows():
-            value[(table, r["row"], r["invariant"], "")] = r["predicted"]
+    for (table, t, k), i in index.items():
+        row = _label(t) if table in ("I", "II") else f"+-{k:g}"
+        for j, name in enumerate(_NAMES):
+            value[(table, row, name, "" if table != "II" else "true")] = closest[i, j]
     one = np.array([[value[("I", _label(t), name, "")] for name in _NAMES]
                     for t in TABLE_I_TRIPLETS])
     noise = np.array([[[value[(table, f"+-{k:g}", name, "")] for name in _NAMES]
@@ -325,10 +353,13 @@ def fit_values() -> pd.DataFrame:
         for m, k in enumerate(NOISE_LEVELS):
             for j, name in enumerate(_NAMES):
                 value[(table, f"+-{k:g}", _D[name], "")] = derived["noise_d"][n, m, j]
-    two = predicted[predicted["table"] == "II"]
-    mine = printed[printed["table"] == "II"]
-    for (_, p), (_, r) in zip(mine.iterrows(), _match_roots(mine, two).iterrows()):
-        value[("II", p["row"], p["column"], p["root"])] = r["predicted"]
+    for t in TABLE_II_TRIPLETS:
+        i = index[("II", t, 1.5)]
+        if result.counts[i] == 3:                     # the other two roots, by alpha
+            others = [r for r in result.invariants[i] if not np.array_equal(r, closest[i])]
+            for k, root in enumerate(others[:2]):
+                for j, name in enumerate(_NAMES):
+                    value[("II", _label(t), name, f"spurious {k + 1}")] = root[j]
     keys = zip(printed["table"], printed["row"], printed["column"], printed["root"])
     fit = np.array([value.get(key, np.nan) for key in keys], float)
     seen = printed["table"].isin(["I", "III", "IV"]) | ((printed["table"] == "II")
@@ -337,15 +368,22 @@ def fit_values() -> pd.DataFrame:
     return printed.assign(fit=significant(fit, 7), fit_role=role)
 
 
-def _match_roots(mine, two):
-    """The fit's rows of Table II in the order of :func:`printed_values`' rows ``mine``: each
-    printed root is matched on its printed value (the fit's table orders them by distance to
-    the truth)."""
-    out = []
-    for _, p in mine.iterrows():
-        rows = two[(two["row"] == p["row"]) & (two["invariant"] == p["column"])]
-        out.append(rows.iloc[int(np.argmin(np.abs(rows["printed"].to_numpy() - p["printed"])))])
-    return pd.DataFrame(out)
+def fit_tolerance(fit=None) -> float:
+    """The shared fit's own accuracy: its largest residual on the 51 printed values it saw
+    (Table I's seven triplets and Tables III and IV's levels; the rows they share counted
+    once), or the printed rounding, if larger.  A predicted value agrees with the printed one
+    within it (the rule of the fit's own held-out verdicts).
+
+    Examples
+    --------
+    >>> round(fit_tolerance(), 4)
+    0.0022
+    """
+    fit = fit_values() if fit is None else fit
+    seen = fit[(fit["fit_role"] == "fitted") & fit["column"].isin(_NAMES)
+               & (fit["table"] != "II") & ~fit["row"].isin(_SUMMARY_ROWS)]
+    seen = seen[~((seen["table"] == "I") & seen["row"].isin(["1,2,3", "4,5,6"]))]
+    return max(_PRINTED_ROUNDING, float(np.max(np.abs(seen["fit"] - seen["printed"]))))
 
 
 def _verdict(plain_inside, set_count):
@@ -357,7 +395,7 @@ def _verdict(plain_inside, set_count):
 def _agrees(row, tolerance):
     """Fitted: within the printed rounding.  Predicted: within the fit's own accuracy on what it
     saw (or the printed rounding, if larger); a spurious root within 10 % of its printed value
-    (the rules of ``forensic.held_out_verdicts``)."""
+    (the rules of the fit's own held-out verdicts, notebook 10)."""
     if row["fit_role"] == "":
         return None
     difference = abs(row["fit"] - row["printed"])
@@ -428,9 +466,7 @@ def printed_entries(draws=1000, rng=2, members=None) -> pd.DataFrame:
         holds = (lows <= printed) & (printed <= highs)
         plain_inside = (plain["low"] <= plain["printed"]) & (plain["printed"] <= plain["high"])
     fit = fit_values()
-    from .fit import forensic
-    best = forensic.load_fit().iloc[0]
-    tolerance = max(forensic.PRINTED_ROUNDING, forensic.fit_summary(best)["largest_residual"])
+    tolerance = fit_tolerance(fit)
     out = plain.rename(columns={"median": "plain_median", "low": "plain_low",
                                 "high": "plain_high", "found": "plain_found"})
     out["set_low"] = np.where(np.all(np.isnan(lows), axis=0), np.nan,
@@ -472,20 +508,3 @@ def entries_summary(entries: pd.DataFrame) -> pd.DataFrame:
                              if len(some) else "-")
         records.append(record)
     return pd.DataFrame.from_records(records)
-
-
-def reading_words(members=None) -> list:
-    """Which readings :func:`printed_entries` used, in words: the plain reading, then the
-    number of readings not ruled out and their rigs.
-
-    Examples
-    --------
-    >>> reading_words()[0].startswith("The plain reading:")
-    True
-    """
-    from ..labels import PLAIN_READING
-    members = set_members() if members is None else tuple(members)
-    rigs = pd.Series([rig for rig, _ in members]).value_counts(sort=False)
-    return [f"The plain reading: {PLAIN_READING}.",
-            f"The readings not ruled out: {len(members)}, each on its own rig: "
-            + "; ".join(f"{n} on {rig_name(rig)}" for rig, n in rigs.items()) + "."]
