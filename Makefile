@@ -20,7 +20,7 @@ export OPENBLAS_NUM_THREADS ?= 1
 
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 # The longest notebooks first, so that two at a time finish together.
-LONGEST_FIRST := notebooks/10_forensic_fit.ipynb notebooks/07_beyond_the_paper.ipynb \
+LONGEST_FIRST := notebooks/10_readings_not_ruled_out.ipynb notebooks/07_beyond_the_paper.ipynb \
                  notebooks/05_real_images.ipynb notebooks/08_noise_readings.ipynb
 
 .PHONY: setup reproduce protocol-search test test-notebooks stress benchmark lock clean execute/%
@@ -45,7 +45,7 @@ RUN_NOTEBOOKS := $(filter-out $(if $(SIXPOINT_VGG_DATA),,$(REAL_DATA_NOTEBOOKS))
 # The crossed search of the noise protocol (figures/noise_readings.csv and noise_confidence.csv)
 # and the notebooks, which write disjoint files under figures/, two at a time (2 cores); the
 # notebooks that read the search (08, 10) wait for it, the others run beside it.
-SEARCH_READERS := notebooks/08_noise_readings.ipynb notebooks/10_forensic_fit.ipynb
+SEARCH_READERS := notebooks/08_noise_readings.ipynb notebooks/10_readings_not_ruled_out.ipynb
 
 reproduce: $(STAMP)
 	@if [ -z "$(SIXPOINT_VGG_DATA)" ]; then echo "SKIPPED (real data absent, set SIXPOINT_VGG_DATA): $(REAL_DATA_NOTEBOOKS)"; fi
