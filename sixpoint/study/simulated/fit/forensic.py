@@ -51,7 +51,7 @@ __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "F
            "exact_views", "fitted_problems", "printed_fitted", "residuals", "fit", "profiles",
            "converge", "on_bounds", "predictions", "rig_overrides", "write_fit", "load_fit",
            "load_convergence", "load_profiles", "pattern_table", "fit_summary",
-           "held_out_verdicts", "BASELINES", "main"]
+           "held_out_verdicts", "BASELINES", "what_was_checked", "main"]
 
 #: The rig's parameters, in order (the direction of travel along the arc is fitted both ways).
 PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "tilt_deg",
@@ -721,6 +721,32 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+def what_was_checked(best) -> dict:
+    """What the fit's optimum ``best`` does with the text's in-image constraint, and how its
+    residuals compare with the printed deviations: the cost, the part of it that is the
+    penalty for points outside the image, the largest pixel coordinate (the image is 512 px),
+    and the fitted values' rms residual as a share of the rms of their printed deviations from
+    the truth.
+
+    Examples
+    --------
+    >>> checked = what_was_checked(load_fit().iloc[0])
+    >>> bool(checked["largest pixel coordinate"] > _IMAGE_PX), bool(checked["overflow penalty"] > 0)
+    (True, True)
+    """
+    x, direction = _x(best), int(best["direction"])
+    r = residuals(x, direction)
+    views = exact_views(x[:10], direction)
+    deviations = printed_fitted() - ground_truth()
+    return {"cost": float(np.sum(r ** 2)), "overflow penalty": float(np.sum(r[51:] ** 2)),
+            "largest pixel coordinate": float(np.nanmax(views)),
+            "smallest pixel coordinate": float(np.nanmin(views)),
+            "rms residual": float(np.sqrt(np.mean(r[:51] ** 2))) * _UNIT,
+            "rms printed deviation": float(np.sqrt(np.mean(deviations ** 2))),
+            "residual share of the deviations": float(np.sqrt(np.mean(r[:51] ** 2)) * _UNIT
+                                                      / np.sqrt(np.mean(deviations ** 2)))}
 
 
 def held_out_verdicts(predicted: pd.DataFrame, summary: dict) -> pd.DataFrame:
