@@ -85,10 +85,12 @@ def test_reproduce_one_table(capsys, tmp_path):
     code = cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
                     extensions=[add_reproduce])
     out, _ = capsys.readouterr()
-    assert code == 0
-    assert out.splitlines()[1:] == [f"wrote {tmp_path / 'table3_fit.csv'}",
-                                    f"wrote {tmp_path / 'table3_fit.md'}"]
-    assert out.splitlines()[0].startswith("reading fit: the rig and one noise pattern")
+    lines = out.splitlines()
+    assert code == 0 and lines[0].startswith("Table III: simulated views 1, 2, 3")
+    assert lines[-2:] == [f"wrote {tmp_path / 'table3_fit.csv'}",
+                          f"wrote {tmp_path / 'table3_fit.md'}"]
+    assert any(line.startswith("Files written under reading fit: the rig and one noise pattern")
+               for line in lines)
     assert (tmp_path / "table3_fit.csv").is_file() and (tmp_path / "table3_fit.md").is_file()
 
 
@@ -100,7 +102,7 @@ def test_reproduce_a_table_under_the_plain_reading(capsys, tmp_path):
     code = cli.main(["reproduce", "--table", "III", "--reading", "plain", "--out", str(tmp_path),
                      "--quiet"], extensions=[add_reproduce])
     out, _ = capsys.readouterr()
-    assert code == 0 and out.splitlines()[0].startswith("reading plain: independent")
+    assert code == 0 and "Files written under reading plain: independent" in out
     assert (tmp_path / "table3_ours.csv").is_file() and not (tmp_path / "table3_fit.csv").exists()
     cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
              extensions=[add_reproduce])
@@ -113,7 +115,10 @@ def test_reproduce_help_lists_tables(capsys):
     from sixpoint.study.commands import add_reproduce
     with pytest.raises(SystemExit):
         cli.main(["reproduce", "--help"], extensions=[add_reproduce])
-    assert "monte-carlo" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "monte-carlo" in out
+    for name in ("I", "II", "III", "IV", "V", "VI", "VII"):
+        assert f"Table {name}: " in out, name
 
 
 def test_solve_help_states_both_formats(capsys):
@@ -156,5 +161,6 @@ def test_reproduce_shows_the_table(capsys, tmp_path):
                     extensions=[add_reproduce])
     out, _ = capsys.readouterr()
     lines = out.splitlines()
-    shown = lines[lines.index(f"wrote {tmp_path / 'table3_fit.md'}") + 1]
-    assert code == 0 and shown.startswith("  |") and "printed" in shown
+    header = next(line for line in lines if line.startswith("row "))
+    assert code == 0 and "printed" in header and "verdict" in header
+    assert lines[-1] == f"wrote {tmp_path / 'table3_fit.md'}"      # the layout, not the file

@@ -5,24 +5,62 @@ from __future__ import annotations
 import pathlib
 import sys
 
-__all__ = ["add_reproduce"]
+__all__ = ["add_reproduce", "table_help"]
+
+_PAPER = ("I", "II", "III", "IV", "V")
 
 
 def _reproduce(args) -> int:
-    from .reproduce import READINGS, TABLES, reproduce
+    from .reproduce import READINGS, TABLES, layout, reproduce
     names = list(TABLES) if args.table == "all" else [args.table]
-    if any(name in ("I", "II", "III", "IV", "V") for name in names):
-        print(f"reading {args.reading}: {READINGS[args.reading]}")
+    entries = None
+    for name in names:
+        if name in _PAPER and entries is None:
+            from .simulated.entries import printed_entries
+            entries = printed_entries()
+        lines = layout(name, entries)
+        if lines:
+            print("\n".join(lines) + "\n")
+    if any(name in _PAPER for name in names):
+        import textwrap
+        print("\n".join(textwrap.wrap(f"Files written under reading {args.reading}: "
+                                       f"{READINGS[args.reading]}.", 104,
+                                       subsequent_indent="  ")))
     written = reproduce(names, progress=not args.quiet, out=args.out, reading=args.reading)
+    shown = {name for name in names if name in (*_PAPER, "VI", "VII")}
     for path in written:
         print(f"wrote {path}")
-        if path.suffix == ".md" and not args.quiet:
+        if path.suffix == ".md" and not args.quiet and not shown:
             lines = path.read_text().splitlines()
             print("\n".join("  " + line for line in lines[:7])
                   + (f"\n  ... ({len(lines) - 7} more rows)" if len(lines) > 7 else ""))
     if not written:
         print("wrote nothing", file=sys.stderr)
     return 0
+
+
+def table_help() -> str:
+    """What each entry of ``--table`` is, one line each (the paper's tables from their
+    captions).
+
+    Examples
+    --------
+    >>> table_help().splitlines()[1].startswith("  I ")
+    True
+    """
+    import textwrap
+
+    from .reproduce import TABLES, TITLES
+    lines = ["tables (--table NAME):"]
+    for name in TABLES:
+        text = TITLES[name] if name in ("monte-carlo", "distance") else \
+            f"Table {name}: {TITLES[name]}"
+        lines += textwrap.wrap(text, 96,
+                               initial_indent=f"  {name:<12}", subsequent_indent=" " * 14)
+    lines += ["", "Tables I-VII are printed in the paper's layout, each printed entry beside "
+                  "what the study",
+              "regenerates; the files go under figures/ (or --out)."]
+    return "\n".join(lines)
 
 
 def add_reproduce(commands) -> None:
@@ -36,14 +74,25 @@ def add_reproduce(commands) -> None:
     >>> args.table, str(args.out)
     ('I', 'x')
     """
+    import argparse
+    import textwrap
+
     from .reproduce import READINGS, TABLES
     reproduce = commands.add_parser(
-        "reproduce", help="regenerate the paper's tables and figures (default: figures/)")
-    reproduce.add_argument("--table", choices=["all", *TABLES], default="all")
+        "reproduce", help="print the paper's tables beside the regenerated ones, and write "
+                          "them (default: figures/)",
+        description="\n".join(textwrap.wrap(
+            "Print each of the paper's tables in its own layout: every printed entry beside the "
+            "plain reading's band, the band of the readings not ruled out, the shared fit's "
+            "value and a verdict. Then write the regenerated tables and figures.", 96)),
+        epilog=table_help(), formatter_class=argparse.RawDescriptionHelpFormatter)
+    reproduce.add_argument("--table", choices=["all", *TABLES], default="all",
+                           help="one table (see below), or all")
     reproduce.add_argument("--reading", choices=list(READINGS), default="fit",
-                           help="Tables I-V under the study's fit (default: each printed entry "
-                                "beside the fitted rig and pattern's value) or the plain reading "
-                                "(independent noise on the first guess of the rig)")
+                           help="the files written for Tables I-V: under the study's fit "
+                                "(default: each printed entry beside the fitted rig and "
+                                "pattern's value) or the plain reading (independent noise on "
+                                "the rig set in advance)")
     reproduce.add_argument("--out", type=pathlib.Path, default=None,
                            help="directory for the tables and figures (default: figures/ of the "
                                 "checkout, else ./figures)")

@@ -30,7 +30,7 @@ from ..report import significant
 from .protocol import Reading, simulate, views_at
 
 __all__ = ["PLAIN", "PLAIN_RIG", "VERDICTS", "COLUMNS", "printed_values", "entry_samples",
-           "reading_bands", "set_members", "FIT_RIG", "fit_values", "fit_tolerance",
+           "band", "reading_bands", "set_members", "FIT_RIG", "fit_values", "fit_tolerance",
            "printed_entries", "entries_summary"]
 
 #: The plain reading of the text: independent U(-k, k) on every coordinate of every point,
@@ -196,14 +196,15 @@ def _unit(spread):
     return 10.0 ** (np.floor(np.log10(spread)) - 1)
 
 
-def _band(values):
-    """Median, 2.5 % and 97.5 % points and the share found of one entry's realisations.
+def band(values):
+    """Median, 2.5 % and 97.5 % points and the share found of one entry's realisations
+    (NaN where a realisation does not give the entry).
 
     The band's edges are rounded to two significant digits of its width; the median to the
     decade of its Monte Carlo standard error (from the interquartile range), so that each
     keeps the digits the realisations determine and no more.
 
-    >>> _band(np.linspace(0.0, 1.0, 1001))
+    >>> band(np.linspace(0.0, 1.0, 1001))
     (0.5, 0.02, 0.98, 1.0)
     """
     values = np.asarray(values, float)
@@ -263,7 +264,7 @@ def reading_bands(rig_views_, rig_label, reading, draws=1000, rng=2) -> pd.DataF
         for m, level in enumerate(NOISE_LEVELS):
             for j, name in enumerate(_NAMES):
                 values[(table, f"+-{level:g}", name, "")] = sample["noise"][:, n, m, j]
-    bands = [_band(values[key]) for key in
+    bands = [band(values[key]) for key in
              zip(printed["table"], printed["row"], printed["column"], printed["root"])]
     out = printed.assign(**dict(zip(("median", "low", "high", "found"), np.array(bands).T)))
     return out[["table", "row", "column", "root", "printed", "half_unit", "median", "low",
