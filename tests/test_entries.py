@@ -135,3 +135,18 @@ def test_fit_values_are_the_fits_own_predictions():
         assert abs(pick[pick["root"] == rank]["predicted"].iloc[0] - fit) < 1e-5
     summary = forensic.fit_summary(best, theirs)
     assert abs(entries.fit_tolerance(mine) - summary["largest_residual"]) < 1e-5
+
+
+def test_the_figure_renders_every_entry(table):
+    import matplotlib
+    matplotlib.use("Agg")
+    from sixpoint.study.simulated.plots import plot_printed_entries
+    figure = plot_printed_entries(table)
+    axes = figure.axes
+    assert [ax.get_title() for ax in axes] == ["Table I (51 entries)", "Table II (24 entries)",
+                                               "Table III (36 entries)", "Table IV (36 entries)",
+                                               "Table V (36 entries)"]
+    assert sum(len(ax.get_yticklabels()) for ax in axes) == len(table)
+    figure.canvas.draw()
+    names = [t.get_text() for t in figure.legends[0].get_texts()]
+    assert "shared fit, fitted" in names and "shared fit, predicted" in names

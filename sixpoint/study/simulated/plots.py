@@ -10,7 +10,8 @@ from .experiments import ground_truth, paper_points
 from .rig import load_rig_parameters, rig_centres
 from ..report import significant
 
-__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles"]
+__all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles",
+           "plot_printed_entries"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -228,4 +229,74 @@ def plot_profiles(profiles, best=None):
         ax.remove()
     figure.suptitle("Profiles of the rig fit (cost with one parameter held)", fontsize=10)
     figure.tight_layout()
+    return figure
+
+
+#: Tick-label colour of an entry by its verdict (:data:`sixpoint.study.simulated.entries.VERDICTS`).
+_VERDICT_COLOURS = {"inside both": "black", "inside the set only": "tab:blue",
+                    "inside the plain band only": "0.45", "outside both": "tab:red"}
+
+
+def plot_printed_entries(entries):
+    """Every printed entry of Tables I-V beside what is regenerated, one panel per table: per
+    entry, the plain reading's 95 % band (grey), the envelope of the bands of the readings not
+    ruled out (blue) and the shared fit's value (filled: fitted; open: predicted), each drawn
+    as its difference from the printed value, so that a band holds the printed value where it
+    crosses the black line.  The scale is linear within 1e-3 of it and logarithmic beyond.
+    Tick labels are coloured by verdict (black: inside both; blue: inside the set only; grey:
+    inside the plain band only; red: outside both).
+
+    ``entries``: :func:`sixpoint.study.simulated.entries.printed_entries`.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> e = pd.DataFrame({"table": ["I", "I", "V"], "row": ["1,2,3", "mean", "+-0.5"],
+    ...                   "column": ["alpha", "alpha", "d1"], "root": ["", "", ""],
+    ...                   "printed": [0.5, 0.52, 0.01], "plain_low": [0.4, 0.5, -0.1],
+    ...                   "plain_high": [0.6, 0.53, 0.0], "set_low": [0.45, 0.51, -0.05],
+    ...                   "set_high": [0.55, 0.53, 0.05], "fit": [0.5001, 0.52, float("nan")],
+    ...                   "fit_role": ["fitted", "fitted", ""],
+    ...                   "verdict": ["inside both", "inside both", "inside the set only"]})
+    >>> [ax.get_title() for ax in plot_printed_entries(e).axes]
+    ['Table I (2 entries)', 'Table V (1 entries)']
+    """
+    tables = list(dict.fromkeys(entries["table"]))
+    longest = max(int((entries["table"] == t).sum()) for t in tables)
+    figure, axes = plt.subplots(1, len(tables), figsize=(3.2 * len(tables), 1.9 + 0.13 * longest),
+                                squeeze=False)
+    for ax, table in zip(axes[0], tables):
+        rows = entries[entries["table"] == table].reset_index(drop=True)
+        y = np.arange(len(rows))
+        printed = rows["printed"].to_numpy(float)
+        ax.hlines(y - 0.17, rows["plain_low"] - printed, rows["plain_high"] - printed,
+                  color="0.65", linewidth=2.5, label="plain reading, 95 % band")
+        ax.hlines(y + 0.17, rows["set_low"] - printed, rows["set_high"] - printed,
+                  color="tab:blue", linewidth=2.5, label="readings not ruled out, their bands")
+        for role, style in (("fitted", {"color": "tab:orange"}),
+                            ("predicted", {"markerfacecolor": "none",
+                                           "markeredgecolor": "tab:red"})):
+            chosen = (rows["fit_role"] == role).to_numpy()
+            ax.plot(rows["fit"].to_numpy(float)[chosen] - printed[chosen], y[chosen], "o",
+                    markersize=3.5, linestyle="none", label=f"shared fit, {role}", **style)
+        ax.axvline(0.0, color="black", linewidth=0.8)
+        ax.set_xscale("symlog", linthresh=1e-3, linscale=0.5)
+        ticks = [-100.0, -1.0, -0.01, 0.0, 0.01, 1.0, 100.0]
+        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+        ax.set_xlim(-1e3, 1e3)
+        labels = [" ".join(part for part in (r["row"], r["root"], r["column"]) if part)
+                  for _, r in rows.iterrows()]
+        ax.set_yticks(y, labels, fontsize=5.5)
+        for tick, verdict in zip(ax.get_yticklabels(), rows["verdict"]):
+            tick.set_color(_VERDICT_COLOURS.get(verdict, "black"))
+        ax.set_ylim(len(rows) - 0.5, -0.5)
+        ax.tick_params(axis="x", labelsize=6)
+        ax.set_title(f"Table {table} ({len(rows)} entries)", fontsize=9)
+        ax.set_xlabel("value minus the printed value", fontsize=7)
+    handles, names = axes[0, 0].get_legend_handles_labels()
+    figure.legend(handles, names, loc="lower center", ncol=4, fontsize=7, frameon=False)
+    figure.suptitle("Every printed entry of Tables I-V beside what is regenerated "
+                    "(a band holds the printed value where it crosses the black line)",
+                    fontsize=10)
+    figure.tight_layout(rect=(0, 0.035, 1, 1))
     return figure
