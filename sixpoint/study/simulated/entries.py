@@ -26,7 +26,6 @@ import pandas as pd
 
 from ..paper_tables import (NOISE_LEVELS, PAPER_DIR, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth)
-from ..report import significant
 from .protocol import Reading, simulate, views_at
 
 __all__ = ["PLAIN", "PLAIN_RIG", "VERDICTS", "COLUMNS", "printed_values", "entry_samples",
@@ -214,12 +213,22 @@ def band(values):
         return np.nan, np.nan, np.nan, found
     low, q25, median, q75, high = np.percentile(finite, [2.5, 25, 50, 75, 97.5])
     if not high > low:
-        return float(median), float(low), float(high), found
+        return (*(float(f"{v:.6g}") for v in (median, low, high)), found)
     unit = _unit(high - low)
     se = 1.2533 * (q75 - q25) / 1.349 / np.sqrt(finite.size)
     middle = 10.0 ** np.floor(np.log10(se)) if se > 0 else unit
-    return (float(np.round(median / middle) * middle), float(np.round(low / unit) * unit),
-            float(np.round(high / unit) * unit), found)
+    return _decimal(median, middle), _decimal(low, unit), _decimal(high, unit), found
+
+
+def _decimal(value, unit) -> float:
+    """``value`` rounded to a multiple of ``unit`` (a power of ten), as the float its decimal
+    text reads: the same bits on every machine.
+
+    >>> _decimal(0.1 + 0.2, 0.1), _decimal(1234.5, 100.0)
+    (0.3, 1200.0)
+    """
+    decimals = max(0, int(-np.floor(np.log10(unit) + 1e-9)))
+    return float(f"{np.round(value / unit) * unit:.{decimals}f}")
 
 
 def reading_bands(rig_views_, rig_label, reading, draws=1000, rng=2) -> pd.DataFrame:
@@ -366,7 +375,8 @@ def fit_values() -> pd.DataFrame:
     seen = printed["table"].isin(["I", "III", "IV"]) | ((printed["table"] == "II")
                                                         & (printed["row"] == "4,5,6"))
     role = np.where(np.isnan(fit), "", np.where(seen, "fitted", "predicted"))
-    return printed.assign(fit=significant(fit, 7), fit_role=role)
+    fit = [float(f"{v:.7g}") for v in fit]                   # the same bits on every machine
+    return printed.assign(fit=fit, fit_role=role)
 
 
 def fit_tolerance(fit=None) -> float:
