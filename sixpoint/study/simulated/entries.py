@@ -12,9 +12,13 @@ columns.  Beside each printed number stand three things:
   (notebook 10; its rig and pattern as committed in the rig registry), said to be fitted where
   the fit saw the entry and predicted where it did not.
 
-Each entry gets one word of :data:`VERDICTS`.  Bands are rounded to two significant digits of
-their width, the digits a thousand realisations determine, so the output is the same on every
-machine.
+Each entry gets one word of :data:`VERDICTS`.  A band is for one entry alone.  The readings are
+ruled out by tests on all entries together (notebook 08), so an entry inside the plain band does
+not say the plain reading passes.
+
+Bands are rounded to two significant digits of their width, the digits a thousand realisations
+determine, and every rounded number is the float its decimal text reads: the output is the same
+on every machine and numeric back-end.
 """
 
 from __future__ import annotations
@@ -33,8 +37,9 @@ __all__ = ["PLAIN", "PLAIN_RIG", "VERDICTS", "COLUMNS", "printed_values", "entry
            "printed_entries", "entries_summary"]
 
 #: The plain reading of the text: independent U(-k, k) on every coordinate of every point,
-#: one draw per view scaled by k (:data:`sixpoint.study.labels.PLAIN_READING`).  Entry by
-#: entry its bands are those of fresh draws per level: only the joint law across levels differs.
+#: one draw per view scaled by k, at the search's image scale 1 (a 50 cm object fills the
+#: image) (:data:`sixpoint.study.labels.PLAIN_READING`).  Entry by entry its bands are those
+#: of fresh draws per level (``Reading()``): only the joint law across levels differs.
 PLAIN = Reading(levels="scaled")
 #: The plain reading's rig: the rig set in advance.
 PLAIN_RIG = "guess_60cm"
