@@ -55,8 +55,12 @@ reproduce: $(STAMP)
 protocol-search: $(STAMP)
 	$(PY) -m sixpoint.study.simulated.protocol
 
+# The report (notebook 00) reads what every other notebook writes under figures/: it runs last.
+REPORT := notebooks/00_report.ipynb
+
 ifdef REPRODUCING
 $(addprefix execute/,$(SEARCH_READERS)): protocol-search
+execute/$(REPORT): $(addprefix execute/,$(filter-out $(REPORT),$(RUN_NOTEBOOKS)))
 endif
 
 execute/%.ipynb: $(STAMP)

@@ -1,0 +1,480 @@
+"""The reproduction's answer, one row for every result of the paper, generated from the files that
+decide each verdict.
+
+:func:`summary_table` reads the tables the notebooks write under ``figures/`` and gives, for the
+method, Tables I-VII and each claim of Sec. VI: what the paper prints or claims, what is
+regenerated here, a verdict from the closed vocabularies of :mod:`.labels`, the reason in one
+sentence and the notebook.  The verdict's rule for each row is written beside it, so that
+``tests/test_summary.py`` can hold every verdict word to the numbers that decide it.
+:func:`open_choices` says, for each choice the text leaves open, what the printed tables rule
+out and what remains; :func:`discrepancies` lists what differs from the paper, largest first.
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pandas as pd
+
+from .labels import CLAIM_VERDICTS, RIGS, SET_IN_ADVANCE, TABLE_VERDICTS
+from .simulated.protocol.search import SEARCH_DRAWS
+
+__all__ = ["PLAIN_ROW", "TABLE_TESTS", "summary_table", "readme_table", "open_choices",
+           "discrepancies", "method_check", "identifiability", "printed_deviation_rms"]
+
+COLUMNS = ["the paper", "prints or claims", "regenerated here", "verdict", "why", "notebook"]
+
+#: The plain reading's row of ``figures/noise_readings.csv``: uniform noise in +-k (half-width
+#: k), independent across views, one draw scaled by k, no rounding, every point, on the rig set
+#: in advance at its own image scale.
+PLAIN_ROW = {"rig": "guess_60cm", "distribution": "uniform", "width": "half-width",
+             "views": "independent", "levels": "scaled", "rounding": "none", "points": "all",
+             "fill": 1.0}
+
+#: Each table's own tests in the crossed search (columns of ``noise_readings.csv``), in words.
+TABLE_TESTS = {
+    "I": {"p_spread_I": "its spread", "p_offset_I": "its offset from the truth"},
+    "II": {"p_agreement_II": "the spread of its true roots", "p_counts_II": "its root counts"},
+    "III": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
+    "IV": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
+    "V": {"p_linearity_V": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
+}
+
+_PRINTS = {
+    "I": "7 triplets at +-1.5 px: 21 values, their mean, sigma and sigma/mean, 6 asterisks",
+    "II": "every real root of 4 triplets at +-1.5 px: 4 true roots, 4 spurious ones",
+    "III": "triplet 1,2,3 at 6 levels k from +-0.5 to +-5.5 px: 18 values",
+    "IV": "triplet 4,5,6 at 6 levels: 18 values, asterisks up to +-3.5 px",
+    "V": "triplet 7,8,9 at 6 levels: 18 values",
+}
+
+_CLAIMS = {
+    "graceful": "degradation with the noise level is graceful up to +-5.5 px (Sec. VI-A.3)",
+    "true_found": "the true solution is always among the real roots (Sec. VI-A.2)",
+    "uniqueness": "triplets 1,2,3 and 7,8,9 always multiple, 4,5,6 unique up to +-3.5 px "
+                  "(Sec. VI-A.3)",
+    "triplets_alike": "the three triplets of Tables III-V are about equally accurate "
+                      "(Sec. VI-A.4)",
+    "distance_helps": "accuracy improves slightly with the camera distance, Table I "
+                      "(Sec. VI-A.4)",
+    "three_views_beat_two": "three views are more stable than Sturm's two (Sec. IV)",
+}
+
+
+def _read(directory, name):
+    return pd.read_csv(pathlib.Path(directory) / f"{name}.csv")
+
+
+def _count(text):
+    """``"k of n"`` -> (k, n)."""
+    k, n = str(text).split(" of ")
+    return int(k), int(n)
+
+
+def _p(value, draws=SEARCH_DRAWS):
+    """A two-sided Monte Carlo p in words; at its floor, 2 / (draws + 1), it says so."""
+    floor = 2 / (draws + 1)
+    return f"p = {value:.2g}" + (f", the floor of {draws} draws" if value <= floor + 1e-9
+                                 else "")
+
+
+def plain_reading(search: pd.DataFrame) -> pd.Series:
+    """The plain reading's row of the crossed search (:data:`PLAIN_ROW`).
+
+    Raises
+    ------
+    ValueError
+        ``search`` holds no such row, or more than one.
+    """
+    mask = np.ones(len(search), bool)
+    for key, value in PLAIN_ROW.items():
+        mask &= (search[key] == value).to_numpy()
+    if mask.sum() != 1:
+        raise ValueError(f"`search` holds {int(mask.sum())} rows of the plain reading, not 1")
+    return search[mask].iloc[0]
+
+
+def method_check(problems: int = 200, rng: int = 0) -> dict:
+    """Both routes on ``problems`` random exact problems: for the real solution closest to the
+    true invariants, the largest certificate (px) and the largest relative error.
+
+    Examples
+    --------
+    >>> check = method_check(problems=5)
+    >>> bool(check["largest_residual_px"] < 1e-8), bool(check["largest_error"] < 1e-8)
+    (True, True)
+    """
+    from ..batch import solve_three_views_batch
+    from ..invariants import space_invariants
+    from ..simulation import random_problem
+
+    made = [random_problem(rng=rng + i) for i in range(problems)]
+    views = np.stack([p.views for p in made])
+    truth = np.stack([space_invariants(p.points) for p in made])[:, None, :]
+    residual, error = 0.0, 0.0
+    for method in ("p5", "cubic"):
+        found = solve_three_views_batch(views, method=method)
+        distance = np.max(np.abs(found.invariants - truth), axis=-1)
+        best = np.nanargmin(np.where(np.isnan(distance), np.inf, distance), axis=1)
+        rows = np.arange(problems)
+        residual = max(residual, float(np.max(found.residuals[rows, best])))
+        error = max(error, float(np.max(distance[rows, best] / np.max(np.abs(truth[:, 0]), -1))))
+    return {"problems": problems, "largest_residual_px": residual, "largest_error": error}
+
+
+def _table_rows(directory):
+    search = _read(directory, "noise_readings")
+    plain = plain_reading(search)
+    entries = _read(directory, "printed_entries")
+    members = _read(directory, "confidence_set")
+    members = members[members["member"]]
+    held = _read(directory, "forensic_held_out").set_index("held out")
+    rows = []
+    for table, tests in TABLE_TESTS.items():
+        mine = entries[entries["table"] == table]
+        values = mine
+        n = len(values)
+        in_plain = int(values["verdict"].isin(["inside both", "inside the plain band only"]).sum())
+        in_set = int(values["verdict"].isin(["inside both", "inside the set only"]).sum())
+        rejected = {words: float(plain[c]) for c, words in tests.items() if plain[c] < 0.05}
+        passing = members[np.all([members[c] >= 0.05 for c in tests], axis=0)]
+        on_fitted = int((~passing["rig"].isin(SET_IN_ADVANCE)).sum())
+        regenerated = (f"{in_plain} of {n} printed numbers in the plain reading's 95 % band, "
+                       f"{in_set} of {n} in a band of a reading not ruled out")
+        if rejected:
+            regenerated += "; the plain reading's tests: " + ", ".join(
+                f"{w}, {_p(p)}" for w, p in rejected.items())
+        worst = min(rejected, key=rejected.get) if rejected else None
+        if table == "V":
+            line = held.loc["Table V, every value"]
+            fit = f"the fit to Tables I, III and IV predicts {_count(line['agree'])[0]} of its 18 values"
+            regenerated += (f"; the fit predicts {line['agree']} values, the truth with no fit "
+                            f"{line['baseline agrees']}")
+        elif table == "II":
+            true = held.loc[[h for h in held.index if h.startswith("Table II, the true")][0]]
+            spurious = held.loc["Table II, the spurious roots"]
+            fit = (f"the fit predicts {true['agree']} true-root values and "
+                   f"{spurious['agree']} spurious ones")
+            regenerated += (f"; the fit predicts {true['agree']} true-root values (a printed "
+                            f"row, with no fit: {true['baseline agrees']}) and "
+                            f"{spurious['agree']} spurious ones")
+        else:
+            fit = ("what remains sits on rigs chosen on the printed tables"
+                   if len(passing) and on_fitted == len(passing) else
+                   "readings on a rig set in advance remain")
+        # The rule: reproduced where the plain reading passes the table's own tests and holds
+        # its values; in part where it fails them but readings not ruled out hold the values;
+        # not reproduced where no reading tried holds them.
+        if not rejected and in_plain == n:
+            verdict, why = "reproduced", "The plain reading passes the table's tests and holds " \
+                                         "every value."
+        elif len(passing) and in_set == n:
+            verdict = "reproduced in part"
+            why = (f"The plain reading is rejected ({worst}, "
+                   f"{_p(rejected[worst]).split(',')[0]}); {fit}." if worst else
+                   f"The plain reading is rejected by the tests together; {fit}.")
+        else:
+            verdict = "not reproduced"
+            why = (f"No reading tried holds every value: at most {in_set} of {n} lie in the band "
+                   "of a reading not ruled out.")
+        rows.append({"the paper": f"Table {table}", "prints or claims": _PRINTS[table],
+                     "regenerated here": regenerated, "verdict": verdict, "why": why,
+                     "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
+    return rows
+
+
+def _method_row():
+    check = method_check()
+    exact = check["largest_residual_px"] < 1e-8 and check["largest_error"] < 1e-8
+    return {"the paper": "Sec. II-V, the method",
+            "prints or claims": "invariants, cameras and reconstruction from 6 points in 3 views",
+            "regenerated here": f"two routes on {check['problems']} exact random problems: "
+                                "certificates and relative errors below 1e-8",
+            "verdict": "reproduced" if exact else "not reproduced",
+            "why": "Both routes recover the invariants exactly; the paper's errata are tests."
+            if exact else "A route fails on exact data.",
+            "notebook": "01"}
+
+
+def _table_six_row(directory):
+    bands = _read(directory, "table6_measurement_verdicts").set_index("reading")
+    inside = [_count(v) for v in bands["entries inside the 95 % band"]]
+    k_lo, n = min(inside)
+    k_hi, _ = max(inside)
+    return {"the paper": "Table VI",
+            "prints or claims": "13 triplets of a real 24-view sequence: 39 values, mean, sigma",
+            "regenerated here": f"a simulated sequence built to the text: {k_lo}-{k_hi} of {n} "
+                                "values in the 95 % band",
+            "verdict": "reproduced in part" if k_lo >= 0.9 * n else "not reproduced",
+            "why": "The images are not public; simulated bands hold the values, and the printed "
+                   "mean and sigma are those of the first 11 rows only.",
+            "notebook": "09"}
+
+
+def _table_seven_row(directory):
+    paper = _read(directory, "table7_paper_errors")
+    ours = _read(directory, "table7_reference_rules")
+    return {"the paper": "Table VII",
+            "prints or claims": "7 six-point sets of a wooden house: known against computed",
+            "regenerated here": "the same test on two public sequences: median relative error "
+                                f"{100 * ours['median_rel_error'].min():.2g}-"
+                                f"{100 * ours['median_rel_error'].max():.2g} % by the reference "
+                                f"points (the paper's {100 * paper['rel_error'].min():.2g}-"
+                                f"{100 * paper['rel_error'].max():.2g} %)",
+            "verdict": "not testable",
+            "why": "The wooden-house images are not public; on other images the error depends on "
+                   "the five reference points chosen.",
+            "notebook": "05"}
+
+
+def _reconstruction_row(directory):
+    real = _read(directory, "reconstruction_real")
+    median = real["reproj_median_px"]
+    return {"the paper": "Sec. VI-C, projective reconstruction",
+            "prints or claims": "every tracked point of the wooden house from one six-point set",
+            "regenerated here": f"{len(real)} image triplets of two public sequences: median "
+                                f"reprojection {median.min():.2g}-{median.max():.2g} px",
+            "verdict": "reproduced in part",
+            "why": "The reconstruction works on public images; the wooden house is not public.",
+            "notebook": "05"}
+
+
+def _claim_rows(directory):
+    on_set = _read(directory, "claims_on_the_set").set_index("claim")
+    rows = []
+    for claim, words in _CLAIMS.items():
+        row = on_set.loc[claim]
+        k, n = _count(row["members it holds under"])
+        verdict = {n: "holds", 0: "does not hold"}.get(k, "undetermined")
+        rows.append({"the paper": "Sec. VI-A claim", "prints or claims": words,
+                     "regenerated here": f"holds under {k} of the {n} readings not ruled out",
+                     "verdict": verdict,
+                     "why": {"holds": "It holds under every reading not ruled out.",
+                             "does not hold": "It fails under every reading not ruled out."}.get(
+                                 verdict, f"It holds under {k} of the {n} readings not ruled "
+                                          "out and fails under the rest."),
+                     "notebook": "10" if claim != "three_views_beat_two" else "07, 10"})
+    return rows
+
+
+def _table_six_claims(directory):
+    claims = _read(directory, "table6_claims")
+    printed = claims.drop_duplicates("claim").set_index("claim")["printed"]
+    rows = []
+    for claim, value in printed.items():
+        if pd.isna(value):
+            verdict, why = "not testable", "The paper prints no numbers for it."
+        else:
+            verdict = "holds" if str(value) == "True" else "does not hold"
+            why = f"The paper's own numbers {'show' if verdict == 'holds' else 'do not show'} " \
+                  "it; the images are not public."
+        rows.append({"the paper": "Sec. VI-B claim", "prints or claims": claim,
+                     "regenerated here": "judged on the printed Table VI", "verdict": verdict,
+                     "why": why, "notebook": "09"})
+    return rows
+
+
+def summary_table(directory=None) -> pd.DataFrame:
+    """Every result of the paper, one row each: :data:`COLUMNS`.
+
+    ``directory`` holds the deciding files (default ``figures/`` of the checkout).
+
+    Examples
+    --------
+    >>> table = summary_table()
+    >>> bool(table["verdict"].isin(TABLE_VERDICTS + CLAIM_VERDICTS).all())
+    True
+    >>> table.loc[table["the paper"] == "Table VII", "verdict"].item()
+    'not testable'
+    """
+    from .report import FIGURES_DIR
+    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
+    rows = [_method_row(), *_table_rows(directory), _table_six_row(directory),
+            _table_seven_row(directory), _reconstruction_row(directory),
+            *_claim_rows(directory), *_table_six_claims(directory)]
+    table = pd.DataFrame(rows, columns=COLUMNS)
+    tables = ~table["the paper"].str.contains("claim")
+    assert table.loc[tables, "verdict"].isin(TABLE_VERDICTS).all()
+    assert table.loc[~tables, "verdict"].isin(CLAIM_VERDICTS).all()
+    return table
+
+
+def readme_table(table: pd.DataFrame) -> str:
+    """The summary as the README shows it: the paper, the verdict and the reason, one line each.
+
+    Examples
+    --------
+    >>> row = pd.DataFrame([["Table VII", "p", "r", "not testable", "Why.", "05"]],
+    ...                    columns=COLUMNS)
+    >>> print(readme_table(row))
+    | the paper | verdict | why | notebook |
+    |---|---|---|---|
+    | Table VII | not testable | Why. | 05 |
+    """
+    lines = ["| the paper | verdict | why | notebook |", "|---|---|---|---|"]
+    for _, r in table.iterrows():
+        paper = r["the paper"] if "claim" not in r["the paper"] else \
+            f"{r['the paper']}: {r['prints or claims']}"
+        lines.append(f"| {paper} | {r['verdict']} | {r['why']} | {r['notebook']} |")
+    return "\n".join(lines)
+
+
+#: Each factor of the crossed search, and its levels, in words.
+FACTOR_WORDS = {
+    "rig": ("the rig", {}),
+    "distribution": ("the noise distribution", {"signs": "random signs"}),
+    "amplitude": ("noise sd per unit of k, px", {}),
+    "views": ("noise shared by the nine views", {"independent": "not shared",
+                                                   "mixed-50": "half shared",
+                                                   "mixed-90": "90 % shared",
+                                                   "shared": "wholly shared"}),
+    "levels": ("across the levels k", {"scaled": "one draw scaled by k",
+                                       "fresh": "a fresh draw per level"}),
+    "rounding": ("rounding to whole pixels", {"none": "none", "before": "before the noise",
+                                              "after": "after the noise"}),
+    "points": ("the points perturbed", {"all": "all six", "sixth": "the sixth only",
+                                        "basis": "the five basis points"}),
+}
+
+
+def open_choices(directory=None) -> pd.DataFrame:
+    """For each choice the text leaves open: the levels tried, those the printed tables rule out
+    at 5 % (no reading with that level is in the set of readings not ruled out) and those that
+    remain.
+
+    Examples
+    --------
+    >>> table = open_choices()
+    >>> table.loc["across the levels k", "ruled out"]
+    'a fresh draw per level'
+    """
+    from .report import FIGURES_DIR
+    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
+    levels = _read(directory, "confidence_levels")
+    out = {}
+    for factor, group in levels.groupby("factor", sort=False):
+        name, words = FACTOR_WORDS[factor]
+        if factor == "amplitude":
+            group = group.assign(order=group["level"].astype(float)).sort_values("order")
+            said = [f"{float(v):.2g}" for v in group["level"]]
+        else:
+            said = [RIGS.get(v, words.get(v, v)) for v in group["level"]]
+        said = pd.Series(said, index=group.index)
+        out[name] = {"tried": len(group),
+                     "ruled out": "; ".join(said[group["excluded"]]) or "none",
+                     "remain": "; ".join(said[~group["excluded"]])}
+    return pd.DataFrame(out).T
+
+
+def discrepancies(directory=None) -> pd.DataFrame:
+    """What differs between the paper and this study, the widest first: by the number of printed
+    entries it touches, then by its size.  Each row says the cause where one is known.
+
+    Examples
+    --------
+    >>> table = discrepancies()
+    >>> int(table["printed entries"].iloc[0]) >= int(table["printed entries"].iloc[-1])
+    True
+    """
+    from . import paper_tables
+    from .report import FIGURES_DIR
+    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
+    plain = plain_reading(_read(directory, "noise_readings"))
+    fit = _read(directory, "forensic_fit_summary").set_index(_read(
+        directory, "forensic_fit_summary").columns[0])["value"]
+    held = _read(directory, "forensic_held_out").set_index("held out")
+    six = paper_tables.table_six_statistics_check()
+    flipped = [(n, r) for n in (1, 3, 4, 5) for r in paper_tables.printed_difference_check(n)
+               .query("sign_flipped")["row"]]
+    v_agree, v_n = _count(held.loc["Table V, every value", "agree"])
+    v_base, _ = _count(held.loc["Table V, every value", "baseline agrees"])
+    s_agree, s_n = _count(held.loc["Table II, the spurious roots", "agree"])
+    rows = [
+        ("Tables III-V under the plain reading: deviations from the truth", 54,
+         f"{plain['magnitude_ratio']:.0f} times the printed ones (median of the realisations)",
+         "unstated protocol: the printed tables reuse one pattern per view, scaled by k, on an "
+         "unknown rig"),
+        ("Tables III-V: the d columns", 54, "differences from the truth, not from the mean",
+         "erratum of the captions"),
+        ("Tables I, III, IV fitted by a rig and one shared pattern: residuals", 51,
+         f"rms {float(fit['rms_residual']):.2g}, about "
+         f"{float(fit['rms_residual']) / float(fit['printed_rounding']):.0f} times the printed "
+         "rounding",
+         "unknown: ideal cameras against the paper's nine real ones, or noise not shared; the "
+         "printed numbers cannot tell them apart"),
+        ("Table V, predicted by that fit", v_n,
+         f"{v_agree} of {v_n} values within the fit's largest residual (the truth: {v_base})",
+         "unknown; the fit never saw Table V"),
+        ("Table II's spurious roots, predicted by that fit", s_n,
+         f"{s_agree} of {s_n} within 10 %", "unknown; the fit never saw Table II"),
+        ("Table VI: mean and sigma", 6,
+         f"those of the first 11 rows; over all 13 rows sigma of alpha is "
+         f"{six.loc['sd of all 13 rows', 'alpha'] / six.loc['printed sigma', 'alpha']:.1f} "
+         "times the printed", "erratum: the text does not say two rows were left out"),
+        ("the sign of a printed d", len(flipped),
+         ", ".join(f"Table {['', 'I', '', 'III', 'IV', 'V'][n]} row {r}" for n, r in flipped),
+         "erratum (sign)"),
+        ("typos", 2, "Table II '-013.899986'; Table VI row '16, 19, 2' (22)", "erratum (typo)"),
+        ("formulas", 0, "the upper bound of Cauchy's theorem; the linear five-view solution",
+         "erratum of the text (notebook 01)"),
+    ]
+    table = pd.DataFrame(rows, columns=["what differs", "printed entries", "size", "cause"])
+    return table.sort_values("printed entries", ascending=False, kind="stable").reset_index(
+        drop=True)
+
+
+def printed_deviation_rms() -> float:
+    """The rms deviation from the truth of the 51 printed values the shared fit sees: Tables III
+    and IV whole, and Table I's rows that are not also rows of them (1,2,3 and 4,5,6 are).
+
+    Examples
+    --------
+    >>> round(printed_deviation_rms(), 3)
+    0.021
+    """
+    from .paper_tables import ground_truth, load_paper_table
+    names = ["alpha", "beta", "gamma"]
+    one = load_paper_table(1)
+    one = one[one["row"].str.match(r"^\d") & ~one["row"].isin(["1,2,3", "4,5,6"])]
+    values = np.concatenate([one[names].to_numpy(float),
+                             *(load_paper_table(n)[names].to_numpy(float) for n in (3, 4))])
+    assert values.size == 51, values.size
+    return float(np.sqrt(np.mean((values - ground_truth()) ** 2)))
+
+
+def identifiability(directory=None) -> pd.DataFrame:
+    """What the printed numbers can identify, in words, from ``fit_identifiability.csv`` and
+    ``forensic_fit_summary.csv``: the fit's parameters that move its fitted values, its null
+    directions, and the independent numbers each printed series of Tables III-V carries above
+    the fit's residual level.
+
+    Examples
+    --------
+    >>> table = identifiability()
+    >>> table.loc["parameters that move the fitted values", "value"]
+    '18 of 22'
+    """
+    from .report import FIGURES_DIR
+    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
+    spectra = _read(directory, "fit_identifiability")
+    fit = _read(directory, "forensic_fit_summary")
+    fit = fit.set_index(fit.columns[0])["value"]
+    rms = float(fit["rms_residual"])
+    jacobian = spectra[spectra["spectrum"] == "Jacobian of the fitted values"]
+    moving = jacobian["above level"].astype(str) == "True"
+    null = jacobian.loc[~moving, "direction"].value_counts(sort=False)
+    rows = {"parameters that move the fitted values":
+            (f"{int(moving.sum())} of {len(jacobian)}",
+             f"singular values of the Jacobian above {jacobian['level'].iloc[0]:.0e} of the "
+             "largest, at the fit's optimum"),
+            "directions that move none": ("; ".join(f"{d} ({n})" for d, n in null.items()), ""),
+            "the fit's rms residual": (f"{rms:.2g}",
+                                       f"{100 * rms / printed_deviation_rms():.0f} % of the "
+                                       "printed deviations' rms")}
+    for table in ("III", "IV", "V"):
+        series = spectra[spectra["spectrum"] == f"Table {table}"]
+        above = int((series["above level"].astype(str) == "True").sum())
+        rows[f"Table {table}: independent numbers above the residual"] = (
+            f"{above} of {len(series)}", "singular values of its 6 levels x 3 deviations")
+    return pd.DataFrame(rows, index=["value", "what"]).T
