@@ -138,3 +138,15 @@ def test_table_seven_says_the_analogue_is_skipped_without_the_data(monkeypatch):
         pytest.skip("the VGG sequences are found without SIXPOINT_VGG_DATA")
     text = " ".join(reproduce.table_seven_layout())
     assert "The study's analogue is skipped" in text
+
+
+def test_the_layout_ends_with_the_reports_verdict():
+    """Each table's layout closes on its verdict from the report's summary (figures/summary.csv
+    decides it), so the command and the README cannot disagree."""
+    from sixpoint.study.commands import _verdict
+    from sixpoint.study.summary import summary_table
+    table = summary_table().set_index("the paper")
+    for name in ("I", "V", "VII"):
+        said = " ".join(_verdict(name))
+        assert said.startswith(f"Verdict on Table {name}: {table.loc[f'Table {name}', 'verdict']}.")
+    assert _verdict("monte-carlo") == []

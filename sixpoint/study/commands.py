@@ -20,7 +20,7 @@ def _reproduce(args) -> int:
             entries = printed_entries()
         lines = layout(name, entries)
         if lines:
-            print("\n".join(lines) + "\n")
+            print("\n".join(lines + _verdict(name)) + "\n")
     if any(name in _PAPER for name in names):
         import textwrap
         print("\n".join(textwrap.wrap(f"Files written under reading {args.reading}: "
@@ -37,6 +37,22 @@ def _reproduce(args) -> int:
     if not written:
         print("wrote nothing", file=sys.stderr)
     return 0
+
+
+def _verdict(name) -> list:
+    """The table's verdict and its reason, from the report's summary of the files under
+    ``figures/`` (notebook 00); a line saying so where those files are not there."""
+    import textwrap
+
+    from .summary import summary_table
+    if name not in (*_PAPER, "VI", "VII"):
+        return []
+    try:
+        row = summary_table().set_index("the paper").loc[f"Table {name}"]
+    except FileNotFoundError:
+        return ["Verdict: needs the files of `make reproduce` under figures/."]
+    return textwrap.wrap(f"Verdict on Table {name}: {row['verdict']}. {row['why']}", 104,
+                         subsequent_indent="  ")
 
 
 def table_help() -> str:
