@@ -97,7 +97,7 @@ def test_labelled_rig_is_the_fit():
 def test_describe_agrees_with_the_count():
     best = rc.load_fit().iloc[0]
     table = rc.describe(best)
-    facts = table[table["fingerprint"].str.startswith("uniqueness")]
+    facts = table[table["printed fact"].str.startswith("uniqueness")]
     assert (~facts["agrees"]).sum() == best["unique_mismatches"]
 
 

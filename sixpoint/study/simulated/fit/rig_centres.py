@@ -306,7 +306,7 @@ def describe(best) -> pd.DataFrame:
 
     Examples
     --------
-    >>> describe(load_fit().iloc[0])["fingerprint"].str.startswith("spurious").sum()
+    >>> describe(load_fit().iloc[0])["printed fact"].str.startswith("spurious").sum()
     np.int64(4)
     """
     theta, direction = _theta(best), int(best["direction"])
@@ -319,17 +319,17 @@ def describe(best) -> pd.DataFrame:
         swapped = np.sum((np.arcsinh(fitted[::-1]) - np.arcsinh(printed[t])) ** 2)
         fitted = fitted if straight <= swapped else fitted[::-1]
         for k in range(2):
-            rows.append({"fingerprint": f"spurious root {k + 1} of {','.join(map(str, t))}",
+            rows.append({"printed fact": f"spurious root {k + 1} of {','.join(map(str, t))}",
                          "printed": ", ".join(f"{v:.3f}" for v in printed[t][k]),
                          "fitted": ", ".join(f"{v:.3f}" for v in fitted[k]),
                          "agrees": bool(np.all(np.abs(np.arcsinh(fitted[k])
                                                       - np.arcsinh(printed[t][k])) < 0.25))})
     overflow = float(in_image_overflow(theta[None], direction).max())
-    rows.append({"fingerprint": "six points in the 512 px image (50 cm object filling it)",
+    rows.append({"printed fact": "six points in the 512 px image (50 cm object filling it)",
                  "printed": "yes (the text)", "fitted": "yes" if overflow == 0 else
                  f"no, {overflow:.2f} image widths outside", "agrees": overflow == 0})
     for j, t in enumerate(_TRIPLETS):
-        rows.append({"fingerprint": f"uniqueness of {','.join(map(str, t))}",
+        rows.append({"printed fact": f"uniqueness of {','.join(map(str, t))}",
                      "printed": "one real root" if UNIQUE[t] else "three real roots",
                      "fitted": "one real root" if margin[0, j] > 0 else "three real roots",
                      "agrees": bool((margin[0, j] > 0) == UNIQUE[t])})
