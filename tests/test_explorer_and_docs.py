@@ -183,35 +183,16 @@ def test_benchmark_variants_build_an_explorer_the_harness_finds(name, capsys):
     assert "first-order sd" in capsys.readouterr().out or "first-order sd" in summaries[0].value
 
 
-def _readme_index_rows():
-    """The README index's rows as (verdict cell, the files it names)."""
-    readme = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
-    rows = [line for line in readme.split("## Index")[1].split("\n## ")[0].splitlines()
-            if line.startswith("| ") and not line.startswith("| paper")]
-    return [(row.split("|")[5], [f.strip() for f in row.split("|")[6].replace("`", "").split(",")])
-            for row in rows]
-
-
-def test_every_number_the_readme_index_quotes_is_in_its_figures_file():
-    """The verdict column of the README's index quotes counts ("20 of 21") and decimals; each
-    stands, as written, in one of the files under figures/ that its row names (which the
-    notebooks write)."""
-    import re
-    figures = pathlib.Path(__file__).resolve().parents[1] / "figures"
-    missing, quoted = [], 0
-    for verdict, files in _readme_index_rows():
-        texts = "\n".join((figures / f).read_text() for f in files)
-        for q in re.findall(r"\d+ of \d+|\d+\.\d+", verdict):
-            quoted += 1
-            if q not in texts:
-                missing.append((q, files))
-    assert quoted and missing == []
-
-
 def test_the_readme_stays_a_front_door():
-    """At most 120 lines, and every file its index names exists under figures/."""
-    readme = pathlib.Path(__file__).resolve().parents[1] / "README.md"
-    assert len(readme.read_text().splitlines()) <= 120
-    for _, files in _readme_index_rows():
-        for name in files:
-            assert (readme.parent / "figures" / name).is_file(), name
+    """At most 120 lines; every notebook its summary table names, and every file it names in
+    backticks, exists (tests/test_summary.py keeps the table's words in step with figures/)."""
+    import re
+    root = pathlib.Path(__file__).resolve().parents[1]
+    text = (root / "README.md").read_text()
+    assert len(text.splitlines()) <= 120
+    numbers = {n for line in text.splitlines() if line.startswith("| ")
+               for n in re.findall(r"\b\d\d\b", line.split("|")[-2])}
+    notebooks = {p.name[:2] for p in (root / "notebooks").glob("*.ipynb")}
+    assert numbers and numbers <= notebooks, numbers - notebooks
+    for name in re.findall(r"`((?:notebooks|figures|data|tests)/[^`*]+)`", text):
+        assert (root / name).exists(), name

@@ -6,7 +6,7 @@ checkout, see :func:`sixpoint.study.report.default_output`).
 
 Tables I-V come under one of two :data:`READINGS`: ``fit`` (the default), the study's answer --
 every printed entry beside the value of the rig and the shared noise pattern fitted together to
-Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`, notebook 10; Tables II and V
+Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`, notebook 11; Tables II and V
 and the asterisks are its predictions) -- written as ``tableN_fit``; and ``plain``, the text's
 plain reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the rig set
 in advance, ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it.
@@ -28,7 +28,7 @@ __all__ = ["TABLES", "READINGS", "reproduce", "TITLES", "TABLE_SIX_VERDICTS", "r
 #: The readings Tables I-V can be regenerated under, and what each is.
 READINGS = {
     "fit": "the rig and one noise pattern shared by the nine views, scaled by k, fitted together "
-           "to Tables I, III and IV (notebook 10); each printed entry beside the fit's value",
+           "to Tables I, III and IV (notebook 11); each printed entry beside the fit's value",
     "plain": "independent U(-k, k) on every coordinate, one draw scaled by k, on the rig set in "
              "advance (notebooks 02, 03)",
 }

@@ -9,7 +9,7 @@ columns.  Beside each printed number stand three things:
 * the envelope of the 95 % bands of every reading not ruled out (the members of the
   confidence set, each on its own rig), and how many of those bands hold the printed number;
 * the value of the rig and the noise pattern fitted together to Tables I, III and IV
-  (notebook 10; its rig and pattern as committed in the rig registry), said to be fitted where
+  (notebook 11; its rig and pattern as committed in the rig registry), said to be fitted where
   the fit saw the entry and predicted where it did not.
 
 Each entry gets one word of :data:`VERDICTS`.  A band is for one entry alone.  The readings are
@@ -411,7 +411,7 @@ def _verdict(plain_inside, set_count):
 def _agrees(row, tolerance):
     """Fitted: within the printed rounding.  Predicted: within the fit's own accuracy on what it
     saw (or the printed rounding, if larger); a spurious root within 10 % of its printed value
-    (the rules of the fit's own held-out verdicts, notebook 10)."""
+    (the rules of the fit's own held-out verdicts, notebook 11)."""
     if row["fit_role"] == "":
         return None
     difference = abs(row["fit"] - row["printed"])
