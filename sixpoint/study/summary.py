@@ -63,7 +63,16 @@ _CLAIMS = {
 
 
 def _read(directory, name):
-    return pd.read_csv(pathlib.Path(directory) / f"{name}.csv")
+    """``figures/NAME.csv`` of ``directory`` (None: the checkout's ``figures/``)."""
+    from .report import FIGURES_DIR
+    return pd.read_csv(pathlib.Path(FIGURES_DIR if directory is None else directory)
+                       / f"{name}.csv")
+
+
+def _fit_summary(directory):
+    """The shared fit's summary (``forensic_fit_summary.csv``) as a Series by quantity."""
+    fit = _read(directory, "forensic_fit_summary")
+    return fit.set_index(fit.columns[0])["value"]
 
 
 def _count(text):
@@ -288,8 +297,6 @@ def summary_table(directory=None) -> pd.DataFrame:
     >>> table.loc[table["the paper"] == "Table VII", "verdict"].item()
     'not testable'
     """
-    from .report import FIGURES_DIR
-    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
     rows = [_method_row(), *_table_rows(directory), _table_six_row(directory),
             _table_seven_row(directory), _reconstruction_row(directory),
             *_claim_rows(directory), *_table_six_claims(directory)]
@@ -349,8 +356,6 @@ def open_choices(directory=None) -> pd.DataFrame:
     >>> table.loc["across the levels k", "ruled out"]
     'a fresh draw per level'
     """
-    from .report import FIGURES_DIR
-    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
     levels = _read(directory, "confidence_levels")
     out = {}
     for factor, group in levels.groupby("factor", sort=False):
@@ -378,11 +383,8 @@ def discrepancies(directory=None) -> pd.DataFrame:
     True
     """
     from . import paper_tables
-    from .report import FIGURES_DIR
-    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
     plain = plain_reading(_read(directory, "noise_readings"))
-    fit = _read(directory, "forensic_fit_summary").set_index(_read(
-        directory, "forensic_fit_summary").columns[0])["value"]
+    fit = _fit_summary(directory)
     held = _read(directory, "forensic_held_out").set_index("held out")
     six = paper_tables.table_six_statistics_check()
     flipped = [(n, r) for n in (1, 3, 4, 5) for r in paper_tables.printed_difference_check(n)
@@ -455,12 +457,8 @@ def identifiability(directory=None) -> pd.DataFrame:
     >>> table.loc["parameters that move the fitted values", "value"]
     '18 of 22'
     """
-    from .report import FIGURES_DIR
-    directory = FIGURES_DIR if directory is None else pathlib.Path(directory)
     spectra = _read(directory, "fit_identifiability")
-    fit = _read(directory, "forensic_fit_summary")
-    fit = fit.set_index(fit.columns[0])["value"]
-    rms = float(fit["rms_residual"])
+    rms = float(_fit_summary(directory)["rms_residual"])
     jacobian = spectra[spectra["spectrum"] == "Jacobian of the fitted values"]
     moving = jacobian["above level"].astype(str) == "True"
     null = jacobian.loc[~moving, "direction"].value_counts(sort=False)
