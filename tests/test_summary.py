@@ -80,12 +80,13 @@ def test_a_table_becomes_reproduced_when_the_plain_reading_passes(figures_copy):
     assert moved.loc["Table I", "verdict"] == "reproduced in part"
 
 
-def test_a_table_is_not_reproduced_when_no_reading_holds_a_value(figures_copy):
-    entries = pd.read_csv(figures_copy / "printed_entries.csv", index_col=0)
-    entries.loc[entries.index[entries["table"] == "V"][0], "verdict"] = "outside both"
-    entries.to_csv(figures_copy / "printed_entries.csv")
+def test_a_table_is_not_reproduced_when_no_reading_that_remains_passes_its_tests(figures_copy):
+    members = pd.read_csv(figures_copy / "confidence_set.csv", index_col=0)
+    members["p_linearity_V"] = 0.01
+    members.to_csv(figures_copy / "confidence_set.csv")
     moved = summary.summary_table(figures_copy).set_index("the paper")
     assert moved.loc["Table V", "verdict"] == "not reproduced"
+    assert moved.loc["Table IV", "verdict"] == "reproduced in part"
 
 
 def test_a_claim_holds_when_every_reading_not_ruled_out_agrees(figures_copy):

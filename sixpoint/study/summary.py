@@ -36,19 +36,23 @@ PLAIN_ROW = {"rig": "guess_60cm", "distribution": "uniform", "width": "half-widt
 TABLE_TESTS = {
     "I": {"p_spread_I": "its spread", "p_offset_I": "its offset from the truth"},
     "II": {"p_agreement_II": "the spread of its true roots", "p_counts_II": "its root counts"},
-    "III": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
-    "IV": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
-    "V": {"p_linearity_V": "its linearity in k", "p_magnitude_III_V": "its deviations' size"},
+    "III": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
+    "IV": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
+    "V": {"p_linearity_V": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
 }
 
 _PRINTS = {
-    "I": "7 triplets at +-1.5 px: 21 values, their mean, sigma and sigma/mean, 6 asterisks",
-    "II": "every real root of 4 triplets at +-1.5 px: 4 true roots, 4 spurious ones",
-    "III": "triplet 1,2,3 at 6 levels k from +-0.5 to +-5.5 px: 18 values",
-    "IV": "triplet 4,5,6 at 6 levels: 18 values, asterisks up to +-3.5 px",
-    "V": "triplet 7,8,9 at 6 levels: 18 values",
+    "I": "7 triplets of views at +-1.5 px: 21 values, their d, mean, sigma and sigma/mean "
+         "(51 numbers)",
+    "II": "every real root of 4 triplets at +-1.5 px: 4 true roots, 4 spurious ones "
+          "(24 numbers)",
+    "III": "triplet 1,2,3 at 6 levels k from +-0.5 to +-5.5 px: 18 values and their d",
+    "IV": "triplet 4,5,6 at the same levels: 18 values and their d",
+    "V": "triplet 7,8,9 at the same levels: 18 values and their d",
 }
 
+#: Each claim judged on the readings not ruled out: the section it stands in, and its words.
+_CLAIM_SECTIONS = {"three_views_beat_two": "Sec. V-C"}
 _CLAIMS = {
     "graceful": "degradation with the noise level is graceful up to +-5.5 px (Sec. VI-A.3)",
     "true_found": "the true solution is always among the real roots (Sec. VI-A.2)",
@@ -58,7 +62,7 @@ _CLAIMS = {
                       "(Sec. VI-A.4)",
     "distance_helps": "accuracy improves slightly with the camera distance, Table I "
                       "(Sec. VI-A.4)",
-    "three_views_beat_two": "three views are more stable than Sturm's two (Sec. IV)",
+    "three_views_beat_two": "three views should be more stable than Sturm's two (Sec. V-C)",
 }
 
 
@@ -83,9 +87,9 @@ def _count(text):
 
 def _p(value, draws=SEARCH_DRAWS):
     """A two-sided Monte Carlo p in words; at its floor, 2 / (draws + 1), it says so."""
-    floor = 2 / (draws + 1)
-    return f"p = {value:.2g}" + (f", the floor of {draws} draws" if value <= floor + 1e-9
-                                 else "")
+    if value > 2 / (draws + 1) + 1e-9:
+        return f"p = {value:.2g}"
+    return f"p = {value:.2g}, the smallest p that {draws} realisations can give"
 
 
 def plain_reading(search: pd.DataFrame) -> pd.Series:
@@ -142,53 +146,47 @@ def _table_rows(directory):
     rows = []
     for table, tests in TABLE_TESTS.items():
         mine = entries[entries["table"] == table]
-        values = mine
-        n = len(values)
-        in_plain = int(values["verdict"].isin(["inside both", "inside the plain band only"]).sum())
-        in_set = int(values["verdict"].isin(["inside both", "inside the set only"]).sum())
+        n = len(mine)
+        in_plain = int(mine["verdict"].isin(["inside both", "inside the plain band only"]).sum())
         rejected = {words: float(plain[c]) for c, words in tests.items() if plain[c] < 0.05}
         passing = members[np.all([members[c] >= 0.05 for c in tests], axis=0)]
         on_fitted = int((~passing["rig"].isin(SET_IN_ADVANCE)).sum())
-        regenerated = (f"{in_plain} of {n} printed numbers in the plain reading's 95 % band, "
-                       f"{in_set} of {n} in a band of a reading not ruled out")
-        if rejected:
-            regenerated += "; the plain reading's tests: " + ", ".join(
-                f"{w}, {_p(p)}" for w, p in rejected.items())
+        regenerated = [f"{in_plain} of {n} printed numbers in the plain reading's 95 % band",
+                       f"{len(passing)} of the {len(members)} readings not ruled out pass the "
+                       "table's own tests"]
+        regenerated += [f"the plain reading fails {w}: {_p(p)}" for w, p in rejected.items()]
         worst = min(rejected, key=rejected.get) if rejected else None
         if table == "V":
             line = held.loc["Table V, every value"]
-            fit = f"the fit to Tables I, III and IV predicts {_count(line['agree'])[0]} of its 18 values"
-            regenerated += (f"; the fit predicts {line['agree']} values, the truth with no fit "
-                            f"{line['baseline agrees']}")
+            fit = (f"the fit predicts {_count(line['agree'])[0]} of its 18 values (the truth, "
+                   f"with no fit: {_count(line['baseline agrees'])[0]})")
+            regenerated.append(f"the fit predicts {line['agree']} values; the truth, with no "
+                               f"fit, {line['baseline agrees']}")
         elif table == "II":
             true = held.loc[[h for h in held.index if h.startswith("Table II, the true")][0]]
             spurious = held.loc["Table II, the spurious roots"]
-            fit = (f"the fit predicts {true['agree']} true-root values and "
-                   f"{spurious['agree']} spurious ones")
-            regenerated += (f"; the fit predicts {true['agree']} true-root values (a printed "
-                            f"row, with no fit: {true['baseline agrees']}) and "
-                            f"{spurious['agree']} spurious ones")
+            fit = (f"the fit predicts {true['agree']} true-root values (a printed row of Table I, "
+                   f"with no fit: {true['baseline agrees']}) and {spurious['agree']} spurious ones")
+            regenerated.append(fit)
         else:
-            fit = ("what remains sits on rigs chosen on the printed tables"
+            fit = ("the readings that pass sit on rigs chosen on the printed tables"
                    if len(passing) and on_fitted == len(passing) else
-                   "readings on a rig set in advance remain")
+                   "readings on a rig set in advance pass")
         # The rule: reproduced where the plain reading passes the table's own tests and holds
-        # its values; in part where it fails them but readings not ruled out hold the values;
-        # not reproduced where no reading tried holds them.
+        # its values; in part where it fails them but readings not ruled out pass them; not
+        # reproduced where no reading that remains passes them.
         if not rejected and in_plain == n:
             verdict, why = "reproduced", "The plain reading passes the table's tests and holds " \
                                          "every value."
-        elif len(passing) and in_set == n:
+        elif len(passing):
             verdict = "reproduced in part"
-            why = (f"The plain reading is rejected ({worst}, "
-                   f"{_p(rejected[worst]).split(',')[0]}); {fit}." if worst else
-                   f"The plain reading is rejected by the tests together; {fit}.")
+            why = (f"The plain reading fails {worst} (p = {rejected[worst]:.2g}); {fit}."
+                   if worst else f"The plain reading fails the tests together; {fit}.")
         else:
             verdict = "not reproduced"
-            why = (f"No reading tried holds every value: at most {in_set} of {n} lie in the band "
-                   "of a reading not ruled out.")
+            why = "No reading that remains passes the table's own tests."
         rows.append({"the paper": f"Table {table}", "prints or claims": _PRINTS[table],
-                     "regenerated here": regenerated, "verdict": verdict, "why": why,
+                     "regenerated here": "; ".join(regenerated), "verdict": verdict, "why": why,
                      "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
     return rows
 
@@ -201,7 +199,8 @@ def _method_row():
             "regenerated here": f"two routes on {check['problems']} exact random problems: "
                                 "certificates and relative errors below 1e-8",
             "verdict": "reproduced" if exact else "not reproduced",
-            "why": "Both routes recover the invariants exactly; the paper's errata are tests."
+            "why": "Both routes recover the invariants exactly; each erratum found in the text is "
+                   "checked by a test."
             if exact else "A route fails on exact data.",
             "notebook": "01"}
 
@@ -213,11 +212,11 @@ def _table_six_row(directory):
     k_hi, _ = max(inside)
     return {"the paper": "Table VI",
             "prints or claims": "13 triplets of a real 24-view sequence: 39 values, mean, sigma",
-            "regenerated here": f"a simulated sequence built to the text: {k_lo}-{k_hi} of {n} "
-                                "values in the 95 % band",
-            "verdict": "reproduced in part" if k_lo >= 0.9 * n else "not reproduced",
-            "why": "The images are not public; simulated bands hold the values, and the printed "
-                   "mean and sigma are those of the first 11 rows only.",
+            "regenerated here": f"a simulated sequence built to the text: {k_lo} to {k_hi} of {n} "
+                                f"values in the 95 % band, by noise reading ({len(bands)} tried)",
+            "verdict": "not testable",
+            "why": "The images are not public; a simulated sequence built to the text holds "
+                   f"{k_lo} to {k_hi} of the {n} values in its bands.",
             "notebook": "09"}
 
 
@@ -227,13 +226,14 @@ def _table_seven_row(directory):
     return {"the paper": "Table VII",
             "prints or claims": "7 six-point sets of a wooden house: known against computed",
             "regenerated here": "the same test on two public sequences: median relative error "
-                                f"{100 * ours['median_rel_error'].min():.2g}-"
-                                f"{100 * ours['median_rel_error'].max():.2g} % by the reference "
-                                f"points (the paper's {100 * paper['rel_error'].min():.2g}-"
+                                f"{100 * ours['median_rel_error'].min():.2g} to "
+                                f"{100 * ours['median_rel_error'].max():.2g} %, depending on the "
+                                "five reference points chosen (the paper's "
+                                f"{100 * paper['rel_error'].min():.2g} to "
                                 f"{100 * paper['rel_error'].max():.2g} %)",
             "verdict": "not testable",
-            "why": "The wooden-house images are not public; on other images the error depends on "
-                   "the five reference points chosen.",
+            "why": "The wooden-house images are not public; on public images the error depends "
+                   "on the five reference points chosen.",
             "notebook": "05"}
 
 
@@ -241,11 +241,14 @@ def _reconstruction_row(directory):
     real = _read(directory, "reconstruction_real")
     median = real["reproj_median_px"]
     return {"the paper": "Sec. VI-C, projective reconstruction",
-            "prints or claims": "every tracked point of the wooden house from one six-point set",
+            "prints or claims": "a figure: every tracked point of the wooden house from one "
+                                "six-point set",
             "regenerated here": f"{len(real)} image triplets of two public sequences: median "
-                                f"reprojection {median.min():.2g}-{median.max():.2g} px",
-            "verdict": "reproduced in part",
-            "why": "The reconstruction works on public images; the wooden house is not public.",
+                                f"reprojection error {median.min():.2g} to {median.max():.2g} px "
+                                "by triplet",
+            "verdict": "not testable",
+            "why": "The wooden house is not public; on public images the median reprojection "
+                   f"error is {median.min():.2g} to {median.max():.2g} px by triplet.",
             "notebook": "05"}
 
 
@@ -256,7 +259,8 @@ def _claim_rows(directory):
         row = on_set.loc[claim]
         k, n = _count(row["members it holds under"])
         verdict = {n: "holds", 0: "does not hold"}.get(k, "undetermined")
-        rows.append({"the paper": "Sec. VI-A claim", "prints or claims": words,
+        section = _CLAIM_SECTIONS.get(claim, "Sec. VI-A")
+        rows.append({"the paper": f"{section} claim", "prints or claims": words,
                      "regenerated here": f"holds under {k} of the {n} readings not ruled out",
                      "verdict": verdict,
                      "why": {"holds": "It holds under every reading not ruled out.",
@@ -268,19 +272,36 @@ def _claim_rows(directory):
 
 
 def _table_six_claims(directory):
+    """Sec. VI-B's claims on the real sequence. The images are not public, so a claim is judged
+    on the printed Table VI and on the simulated sequence's noise readings: it holds where the
+    printed numbers and every simulated reading show it, does not hold where none does, and is
+    undetermined otherwise; not testable where the paper prints no numbers for it or where no
+    simulation can stand for its explanation."""
     claims = _read(directory, "table6_claims")
-    printed = claims.drop_duplicates("claim").set_index("claim")["printed"]
     rows = []
-    for claim, value in printed.items():
-        if pd.isna(value):
+    for claim, group in claims.groupby("claim", sort=False):
+        printed = group["printed"].iloc[0]
+        simulated = group["simulated"].astype(str).eq("True")
+        testable = str(group["testable"].iloc[0]) == "yes"
+        if pd.isna(printed):
             verdict, why = "not testable", "The paper prints no numbers for it."
+        elif not testable:
+            verdict = "not testable"
+            why = "Its explanation, a corner that moves with the view, has no simulated stand-in."
         else:
-            verdict = "holds" if str(value) == "True" else "does not hold"
-            why = f"The paper's own numbers {'show' if verdict == 'holds' else 'do not show'} " \
-                  "it; the images are not public."
+            shown = str(printed) == "True"
+            if shown and simulated.all():
+                verdict = "holds"
+            elif not shown and not simulated.any():
+                verdict = "does not hold"
+            else:
+                verdict = "undetermined"
+            why = (f"The printed numbers {'show' if shown else 'do not show'} it; "
+                   f"{int(simulated.sum())} of {len(group)} simulated noise readings do.")
         rows.append({"the paper": "Sec. VI-B claim", "prints or claims": claim,
-                     "regenerated here": "judged on the printed Table VI", "verdict": verdict,
-                     "why": why, "notebook": "09"})
+                     "regenerated here": "judged on the printed Table VI and on the simulated "
+                                         "sequence", "verdict": verdict, "why": why,
+                     "notebook": "09"})
     return rows
 
 
@@ -338,7 +359,7 @@ FACTOR_WORDS = {
                                                    "shared": "wholly shared"}),
     "levels": ("across the levels k", {"scaled": "one draw scaled by k",
                                        "fresh": "a fresh draw per level"}),
-    "rounding": ("rounding to whole pixels", {"none": "none", "before": "before the noise",
+    "rounding": ("rounding to whole pixels", {"none": "no rounding", "before": "before the noise",
                                               "after": "after the noise"}),
     "points": ("the points perturbed", {"all": "all six", "sixth": "the sixth only",
                                         "basis": "the five basis points"}),
@@ -367,7 +388,7 @@ def open_choices(directory=None) -> pd.DataFrame:
             said = [RIGS.get(v, words.get(v, v)) for v in group["level"]]
         said = pd.Series(said, index=group.index)
         out[name] = {"tried": len(group),
-                     "ruled out": "; ".join(said[group["excluded"]]) or "none",
+                     "ruled out": "; ".join(said[group["excluded"]]) or "nothing",
                      "remain": "; ".join(said[~group["excluded"]])}
     return pd.DataFrame(out).T
 
@@ -387,6 +408,7 @@ def discrepancies(directory=None) -> pd.DataFrame:
     fit = _fit_summary(directory)
     held = _read(directory, "forensic_held_out").set_index("held out")
     six = paper_tables.table_six_statistics_check()
+    table7, paper7 = _read(directory, "table7_reference_rules"), _read(directory, "table7_paper_errors")
     flipped = [(n, r) for n in (1, 3, 4, 5) for r in paper_tables.printed_difference_check(n)
                .query("sign_flipped")["row"]]
     v_agree, v_n = _count(held.loc["Table V, every value", "agree"])
@@ -395,16 +417,16 @@ def discrepancies(directory=None) -> pd.DataFrame:
     rows = [
         ("Tables III-V under the plain reading: deviations from the truth", 54,
          f"{plain['magnitude_ratio']:.0f} times the printed ones (median of the realisations)",
-         "unstated protocol: the printed tables reuse one pattern per view, scaled by k, on an "
-         "unknown rig"),
+         "the unstated rig and noise: no reading on the rig set in advance reaches the printed "
+         "size"),
         ("Tables III-V: the d columns", 54, "differences from the truth, not from the mean",
          "erratum of the captions"),
         ("Tables I, III, IV fitted by a rig and one shared pattern: residuals", 51,
          f"rms {float(fit['rms_residual']):.2g}, about "
          f"{float(fit['rms_residual']) / float(fit['printed_rounding']):.0f} times the printed "
          "rounding",
-         "unknown: ideal cameras against the paper's nine real ones, or noise not shared; the "
-         "printed numbers cannot tell them apart"),
+         "unknown: ideal cameras against the paper's nine real ones, or noise not wholly shared; "
+         "the printed numbers cannot tell them apart"),
         ("Table V, predicted by that fit", v_n,
          f"{v_agree} of {v_n} values within the fit's largest residual (the truth: {v_base})",
          "unknown; the fit never saw Table V"),
@@ -414,12 +436,18 @@ def discrepancies(directory=None) -> pd.DataFrame:
          f"those of the first 11 rows; over all 13 rows sigma of alpha is "
          f"{six.loc['sd of all 13 rows', 'alpha'] / six.loc['printed sigma', 'alpha']:.1f} "
          "times the printed", "erratum: the text does not say two rows were left out"),
+        ("Table VII's analogue on public images: relative error", 21,
+         f"median {100 * table7['median_rel_error'].min():.2g} to "
+         f"{100 * table7['median_rel_error'].max():.2g} % by the reference points chosen; the "
+         f"paper's {100 * paper7['rel_error'].min():.2g} to {100 * paper7['rel_error'].max():.2g} %",
+         "unknown: other images and other reference points; the wooden house is not public"),
         ("the sign of a printed d", len(flipped),
          ", ".join(f"Table {['', 'I', '', 'III', 'IV', 'V'][n]} row {r}" for n, r in flipped),
          "erratum (sign)"),
-        ("typos", 2, "Table II '-013.899986'; Table VI row '16, 19, 2' (22)", "erratum (typo)"),
-        ("formulas", 0, "the upper bound of Cauchy's theorem; the linear five-view solution",
-         "erratum of the text (notebook 01)"),
+        ("typos", 2, "Table II prints -013.899986 for -13.899986; Table VI's triplet "
+         "'16, 19, 2' is 16, 19, 22", "erratum (typo)"),
+        ("formulas, no printed entry", 0, "the upper bound of Cauchy's theorem; the linear "
+         "five-view solution", "erratum of the text (notebook 01)"),
     ]
     table = pd.DataFrame(rows, columns=["what differs", "printed entries", "size", "cause"])
     return table.sort_values("printed entries", ascending=False, kind="stable").reset_index(
