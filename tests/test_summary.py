@@ -50,7 +50,7 @@ def test_the_reason_says_the_rigs_were_chosen_on_the_tables(table):
         assert row["verdict"] == "reproduced in part"
         if number in ("I", "III", "IV"):
             assert "rigs chosen on the printed tables" in row["why"]
-    assert "most sit on rigs chosen on Table II" in (ROOT / "README.md").read_text().replace(
+    assert "most sit on rigs chosen on table ii" in (ROOT / "README.md").read_text().lower().replace(
         "\n", " ")
 
 
