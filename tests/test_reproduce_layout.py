@@ -150,3 +150,21 @@ def test_the_layout_ends_with_the_reports_verdict():
         said = " ".join(_verdict(name))
         assert said.startswith(f"Verdict on Table {name}: {table.loc[f'Table {name}', 'verdict']}.")
     assert _verdict("monte-carlo") == []
+
+
+def test_without_the_crossed_search_it_says_what_to_run_and_still_writes(monkeypatch, tmp_path,
+                                                                         capsys):
+    """Outside a checkout (an installed wheel) there is no figures/noise_readings.csv: the
+    command says which file is missing and what to run, prints no half-filled layout, and
+    still writes the regenerated table."""
+    from sixpoint.cli import main
+    from sixpoint.study import report
+    from sixpoint.study.commands import add_reproduce
+    monkeypatch.setattr(report, "FIGURES_DIR", tmp_path / "figures")
+    assert main(["reproduce", "--table", "III", "--out", str(tmp_path / "out"), "--quiet"],
+                extensions=[add_reproduce]) == 0
+    said = capsys.readouterr()
+    assert "noise_readings.csv is not there" in said.err
+    assert "python -m sixpoint.study.simulated.protocol" in said.err
+    assert "Each printed entry beside" not in said.out
+    assert (tmp_path / "out" / "table3_fit.csv").stat().st_size > 0

@@ -17,8 +17,12 @@ def _reproduce(args) -> int:
     for name in names:
         if name in _PAPER and entries is None:
             from .simulated.entries import printed_entries
-            entries = printed_entries()
-        lines = layout(name, entries)
+            try:
+                entries = printed_entries()
+            except FileNotFoundError as missing:
+                print(_NO_SEARCH.format(missing=missing.filename), file=sys.stderr)
+                entries = False
+        lines = layout(name, entries) if entries is not False or name not in _PAPER else []
         if lines:
             print("\n".join(lines + _verdict(name)) + "\n")
     if any(name in _PAPER for name in names):
@@ -37,6 +41,14 @@ def _reproduce(args) -> int:
     if not written:
         print("wrote nothing", file=sys.stderr)
     return 0
+
+
+#: What ``reproduce`` says where the crossed search's files are not there (outside a checkout).
+_NO_SEARCH = ("The table's layout beside its bands needs the readings not ruled out, from the "
+              "crossed search's files ({missing} is not there). Run `python -m "
+              "sixpoint.study.simulated.protocol` first (a few minutes on two cores; it writes "
+              "figures/ here), or `make reproduce` in a checkout. The regenerated files are "
+              "written all the same.")
 
 
 def _verdict(name) -> list:

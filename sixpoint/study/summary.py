@@ -36,9 +36,12 @@ PLAIN_ROW = {"rig": "guess_60cm", "distribution": "uniform", "width": "half-widt
 TABLE_TESTS = {
     "I": {"p_spread_I": "its spread", "p_offset_I": "its offset from the truth"},
     "II": {"p_agreement_II": "the spread of its true roots", "p_counts_II": "its root counts"},
-    "III": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
-    "IV": {"p_linearity_III_IV": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
-    "V": {"p_linearity_V": "its linearity in k", "p_magnitude_III_V": "the size of its deviations"},
+    "III": {"p_linearity_III_IV": "its linearity in k",
+            "p_magnitude_III_V": "the size of the deviations over Tables III-V"},
+    "IV": {"p_linearity_III_IV": "its linearity in k",
+           "p_magnitude_III_V": "the size of the deviations over Tables III-V"},
+    "V": {"p_linearity_V": "its linearity in k",
+          "p_magnitude_III_V": "the size of the deviations over Tables III-V"},
 }
 
 _PRINTS = {
@@ -89,7 +92,7 @@ def _p(value, draws=SEARCH_DRAWS):
     """A two-sided Monte Carlo p in words; at its floor, 2 / (draws + 1), it says so."""
     if value > 2 / (draws + 1) + 1e-9:
         return f"p = {value:.2g}"
-    return f"p = {value:.2g}, the smallest p that {draws} realisations can give"
+    return f"p = {value:.2g}, the lowest possible"
 
 
 def plain_reading(search: pd.DataFrame) -> pd.Series:
@@ -232,8 +235,10 @@ def _table_seven_row(directory):
                                 f"{100 * paper['rel_error'].min():.2g} to "
                                 f"{100 * paper['rel_error'].max():.2g} %)",
             "verdict": "not testable",
-            "why": "The wooden-house images are not public; on public images the error depends "
-                   "on the five reference points chosen.",
+            "why": "The wooden-house images are not public; on public images the median error is "
+                   f"{100 * ours['median_rel_error'].min():.2g} to "
+                   f"{100 * ours['median_rel_error'].max():.2g} %, the paper's at most "
+                   f"{100 * paper['rel_error'].max():.2g} %.",
             "notebook": "05"}
 
 
@@ -287,7 +292,8 @@ def _table_six_claims(directory):
             verdict, why = "not testable", "The paper prints no numbers for it."
         elif not testable:
             verdict = "not testable"
-            why = "Its explanation, a corner that moves with the view, has no simulated stand-in."
+            why = ("The printed numbers show it, but no simulation here models its cause, a corner "
+                   "that moves with the view.")
         else:
             shown = str(printed) == "True"
             if shown and simulated.all():
@@ -348,48 +354,52 @@ def readme_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-#: Each factor of the crossed search, and its levels, in words.
+#: Each factor of the crossed search (the columns of ``noise_readings.csv``), and its levels,
+#: in words.
 FACTOR_WORDS = {
     "rig": ("the rig", {}),
-    "distribution": ("the noise distribution", {"signs": "random signs"}),
-    "amplitude": ("noise sd per unit of k, px", {}),
+    "distribution": ("the noise distribution", {"signs": "random signs +-1"}),
+    "width": ("what +-k means", {"half-width": "k is the half-width",
+                                 "width": "k is the full width"}),
     "views": ("noise shared by the nine views", {"independent": "not shared",
-                                                   "mixed-50": "half shared",
+                                                   "mixed-50": "half shared, half independent",
                                                    "mixed-90": "90 % shared",
                                                    "shared": "wholly shared"}),
-    "levels": ("across the levels k", {"scaled": "one draw scaled by k",
+    "levels": ("across the levels k", {"scaled": "one draw, scaled by k",
                                        "fresh": "a fresh draw per level"}),
     "rounding": ("rounding to whole pixels", {"none": "no rounding", "before": "before the noise",
                                               "after": "after the noise"}),
     "points": ("the points perturbed", {"all": "all six", "sixth": "the sixth only",
                                         "basis": "the five basis points"}),
+    "fill": ("image scale (share of the image a 50 cm object fills)", {}),
 }
 
 
 def open_choices(directory=None) -> pd.DataFrame:
-    """For each choice the text leaves open: the levels tried, those the printed tables rule out
-    at 5 % (no reading with that level is in the set of readings not ruled out) and those that
-    remain.
+    """For each choice the text leaves open: how many levels were tried, the levels the printed
+    tables rule out at 5 % (no reading not ruled out has them) and those that remain, each with
+    the number of readings not ruled out that have it.
 
     Examples
     --------
     >>> table = open_choices()
     >>> table.loc["across the levels k", "ruled out"]
     'a fresh draw per level'
+    >>> int(table["tried"].prod())
+    7776
     """
-    levels = _read(directory, "confidence_levels")
+    search = _read(directory, "noise_readings")
+    members = _read(directory, "confidence_set")
+    members = members[members["member"]]
     out = {}
-    for factor, group in levels.groupby("factor", sort=False):
-        name, words = FACTOR_WORDS[factor]
-        if factor == "amplitude":
-            group = group.assign(order=group["level"].astype(float)).sort_values("order")
-            said = [f"{float(v):.2g}" for v in group["level"]]
-        else:
-            said = [RIGS.get(v, words.get(v, v)) for v in group["level"]]
-        said = pd.Series(said, index=group.index)
-        out[name] = {"tried": len(group),
-                     "ruled out": "; ".join(said[group["excluded"]]) or "nothing",
-                     "remain": "; ".join(said[~group["excluded"]])}
+    for factor, (name, words) in FACTOR_WORDS.items():
+        tried = list(dict.fromkeys(search[factor]))
+        held = members[factor].value_counts()
+        said = {v: RIGS.get(v, words.get(v, f"{v:g}" if isinstance(v, float) else v))
+                for v in tried}
+        out[name] = {"tried": len(tried),
+                     "ruled out": "; ".join(said[v] for v in tried if v not in held) or "nothing",
+                     "remain": "; ".join(f"{said[v]} ({held[v]})" for v in tried if v in held)}
     return pd.DataFrame(out).T
 
 
@@ -433,16 +443,19 @@ def discrepancies(directory=None) -> pd.DataFrame:
         ("Table II's spurious roots, predicted by that fit", s_n,
          f"{s_agree} of {s_n} within 10 %", "unknown; the fit never saw Table II"),
         ("Table VI: mean and sigma", 6,
-         f"those of the first 11 rows; over all 13 rows sigma of alpha is "
+         f"they are the first 11 rows' mean and sigma; over all 13 rows, sigma of alpha is "
          f"{six.loc['sd of all 13 rows', 'alpha'] / six.loc['printed sigma', 'alpha']:.1f} "
-         "times the printed", "erratum: the text does not say two rows were left out"),
+         "times the printed",
+         "inferred: the printed values match the first 11 rows; the text does not say the last "
+         "two were left out"),
         ("Table VII's analogue on public images: relative error", 21,
          f"median {100 * table7['median_rel_error'].min():.2g} to "
          f"{100 * table7['median_rel_error'].max():.2g} % by the reference points chosen; the "
          f"paper's {100 * paper7['rel_error'].min():.2g} to {100 * paper7['rel_error'].max():.2g} %",
          "unknown: other images and other reference points; the wooden house is not public"),
         ("the sign of a printed d", len(flipped),
-         ", ".join(f"Table {['', 'I', '', 'III', 'IV', 'V'][n]} row {r}" for n, r in flipped),
+         "; ".join(f"Table {['', 'I', '', 'III', 'IV', 'V'][n]} "
+                   + (f"triplet {r}" if n == 1 else f"at +-{r} px") for n, r in flipped),
          "erratum (sign)"),
         ("typos", 2, "Table II prints -013.899986 for -13.899986; Table VI's triplet "
          "'16, 19, 2' is 16, 19, 22", "erratum (typo)"),
@@ -494,7 +507,8 @@ def identifiability(directory=None) -> pd.DataFrame:
             (f"{int(moving.sum())} of {len(jacobian)}",
              f"singular values of the Jacobian above {jacobian['level'].iloc[0]:.0e} of the "
              "largest, at the fit's optimum"),
-            "directions that move none": ("; ".join(f"{d} ({n})" for d, n in null.items()), ""),
+            "directions that move none": ("; ".join(f"{d}: {n}" for d, n in null.items()),
+                                          "parameter directions that change no fitted value"),
             "the fit's rms residual": (f"{rms:.2g}",
                                        f"{100 * rms / printed_deviation_rms():.0f} % of the "
                                        "printed deviations' rms")}

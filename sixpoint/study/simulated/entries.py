@@ -516,7 +516,7 @@ def entries_summary(entries: pd.DataFrame) -> pd.DataFrame:
         plain = rows["verdict"].isin(["inside both", "inside the plain band only"])
         in_set = rows["verdict"].isin(["inside both", "inside the set only"])
         record = {"table": table, "inside the plain band": f"{int(plain.sum())} of {len(rows)}",
-                  "inside a band of the set": f"{int(in_set.sum())} of {len(rows)}"}
+                  "inside a band of a reading not ruled out": f"{int(in_set.sum())} of {len(rows)}"}
         for role, label in (("fitted", "fit: fitted, within the printed rounding"),
                             ("predicted", "fit: predicted, within its agreement rule")):
             some = rows[rows["fit_role"] == role]
