@@ -224,3 +224,14 @@ def test_the_fit_check_can_fail():
              "sixpoint.study.simulated.fit.variants": {"sixpoint.study.simulated.fit.grid"}}
     assert fit_readers(graph) == ["sixpoint.study.simulated.claims imports "
                                   "sixpoint.study.simulated.fit.forensic"]
+
+
+def test_every_sub_package_is_in_the_wheel():
+    """pyproject.toml lists its packages by name: a new sub-package left out of the list is
+    missing from the wheel (``.ci/wheel-check`` would fail on its first import)."""
+    import tomllib
+    declared = set(tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())
+                   ["tool"]["setuptools"]["packages"])
+    found = {".".join(p.parent.relative_to(PACKAGE.parent).parts)
+             for p in PACKAGE.rglob("__init__.py")}
+    assert found - declared == set(), found - declared

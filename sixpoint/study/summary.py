@@ -304,7 +304,7 @@ def _table_six_claims(directory):
                 verdict = "undetermined"
             why = (f"The printed numbers {'show' if shown else 'do not show'} it; "
                    f"{int(simulated.sum())} of {len(group)} simulated noise readings do.")
-        rows.append({"the paper": "Sec. VI-B claim", "prints or claims": claim,
+        rows.append({"the paper": "Sec. VI-B claim", "prints or claims": f"{claim} (Sec. VI-B)",
                      "regenerated here": "judged on the printed Table VI and on the simulated "
                                          "sequence", "verdict": verdict, "why": why,
                      "notebook": "09"})
@@ -349,7 +349,7 @@ def readme_table(table: pd.DataFrame) -> str:
     lines = ["| the paper | verdict | why | notebook |", "|---|---|---|---|"]
     for _, r in table.iterrows():
         paper = r["the paper"] if "claim" not in r["the paper"] else \
-            f"{r['the paper']}: {r['prints or claims']}"
+            f"claim: {r['prints or claims']}"
         lines.append(f"| {paper} | {r['verdict']} | {r['why']} | {r['notebook']} |")
     return "\n".join(lines)
 
