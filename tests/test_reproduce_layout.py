@@ -161,8 +161,12 @@ def test_without_the_crossed_search_it_says_what_to_run_and_still_writes(monkeyp
     from sixpoint.study import report
     from sixpoint.study.commands import add_reproduce
     monkeypatch.setattr(report, "FIGURES_DIR", tmp_path / "figures")
-    assert main(["reproduce", "--table", "III", "--out", str(tmp_path / "out"), "--quiet"],
-                extensions=[add_reproduce]) == 0
+    en.set_members.cache_clear()                      # the members are read once per process
+    try:
+        assert main(["reproduce", "--table", "III", "--out", str(tmp_path / "out"), "--quiet"],
+                    extensions=[add_reproduce]) == 0
+    finally:
+        en.set_members.cache_clear()
     said = capsys.readouterr()
     assert "noise_readings.csv is not there" in said.err
     assert "python -m sixpoint.study.simulated.protocol" in said.err
