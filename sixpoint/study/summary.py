@@ -175,6 +175,7 @@ def _table_rows(directory):
             fit = ("the readings that pass sit on rigs chosen on the printed tables"
                    if len(passing) and on_fitted == len(passing) else
                    "readings on a rig set in advance pass")
+        size = _effect_size(table, plain, mine)
         # The rule: reproduced where the plain reading passes the table's own tests and holds
         # its values; in part where it fails them but readings not ruled out pass them; not
         # reproduced where no reading that remains passes them.
@@ -183,8 +184,9 @@ def _table_rows(directory):
                                          "every value."
         elif len(passing):
             verdict = "reproduced in part"
-            why = (f"The plain reading fails {worst} (p = {rejected[worst]:.2g}); {fit}."
-                   if worst else f"The plain reading fails the tests together; {fit}.")
+            failed = (f"The plain reading fails {worst} (p = {rejected[worst]:.2g}{size})"
+                      if worst else "The plain reading fails the tests together")
+            why = f"{failed}; {fit}."
         else:
             verdict = "not reproduced"
             why = "No reading that remains passes the table's own tests."
@@ -192,6 +194,19 @@ def _table_rows(directory):
                      "regenerated here": "; ".join(regenerated), "verdict": verdict, "why": why,
                      "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
     return rows
+
+
+def _effect_size(table, plain, entries) -> str:
+    """How far the plain reading misses, where one number says it: Table I's sigma/mean (the
+    geometric mean over the invariants of the plain reading's median against the printed one),
+    and the size of the deviations over Tables III-V (the search's magnitude ratio)."""
+    if table == "I":
+        rows = entries[entries["row"] == "sigma/mean"]
+        ratio = float(np.exp(np.mean(np.log(rows["plain_median"] / rows["printed"]))))
+        return f"; sigma/mean {ratio:.0f} times the printed"
+    if table in ("III", "IV", "V"):
+        return f"; {plain['magnitude_ratio']:.0f} times the printed ones"
+    return ""
 
 
 def _method_row():
@@ -414,7 +429,13 @@ def discrepancies(directory=None) -> pd.DataFrame:
     True
     """
     from . import paper_tables
-    plain = plain_reading(_read(directory, "noise_readings"))
+    search = _read(directory, "noise_readings")
+    plain = plain_reading(search)
+    noise = np.ones(len(search), bool)
+    for key, value in PLAIN_ROW.items():
+        if key not in ("rig", "fill"):
+            noise &= (search[key] == value).to_numpy()
+    low, high = search.loc[noise, "magnitude_ratio"].agg(["min", "max"])
     fit = _fit_summary(directory)
     held = _read(directory, "forensic_held_out").set_index("held out")
     six = paper_tables.table_six_statistics_check()
@@ -426,9 +447,9 @@ def discrepancies(directory=None) -> pd.DataFrame:
     s_agree, s_n = _count(held.loc["Table II, the spurious roots", "agree"])
     rows = [
         ("Tables III-V under the plain reading: deviations from the truth", 54,
-         f"{plain['magnitude_ratio']:.0f} times the printed ones (median of the realisations)",
-         "the unstated rig and noise: no reading on the rig set in advance reaches the printed "
-         "size"),
+         f"{plain['magnitude_ratio']:.0f} times the printed ones (median of the realisations); "
+         f"with its noise on any rig and image scale tried, {low:.0f} to {high:.0f} times",
+         "the unstated rig and noise: independent noise on every point passes on no rig"),
         ("Tables III-V: the d columns", 54, "differences from the truth, not from the mean",
          "erratum of the captions"),
         ("Tables I, III, IV fitted by a rig and one shared pattern: residuals", 51,

@@ -6,7 +6,7 @@ readings not rejected at 5 %, not the single best: only one reading is true, so 
 across readings is due, and the set covers it with probability 95 %.  Each reading's ``p_all``
 is the smallest p of all eight fingerprints, calibrated by the same Monte Carlo
 (:func:`~.pvalues.combined_p`).  Readings that cannot be told apart are one: without rounding,
-+-k read as the width at image scale f is +-k/2 as the half-width at f/2, so the width and the
++-k read as the full width at image scale f is +-k as the half-width at 2f, so the width and the
 image scale enter as one *amplitude* (the noise's sd relative to the image scale, in pixels of
 an image a 50 cm object fills), and aliased rows are kept once.  Rows whose p lies near the
 threshold are judged again on fresh realisations (:func:`confirm`), each look's verdict its

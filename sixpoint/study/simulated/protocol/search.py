@@ -61,8 +61,8 @@ def _judged(pairs, rigs, draws, rng, workers, group=16, progress=None):
 
 
 def _alias(label, reading):
-    """What a reading's realisations depend on: without rounding, +-k as the width at image
-    scale f draws the same noise relative to the image as +-k/2 as the half-width at f/2."""
+    """What a reading's realisations depend on: without rounding, +-k as the full width at
+    image scale f draws the same noise relative to the image as +-k as the half-width at 2f."""
     if reading.rounding != "none":
         return label, reading
     relative = (1.0 if reading.width == "half-width" else 0.5) / reading.fill
