@@ -95,6 +95,14 @@ def _p(value, draws=SEARCH_DRAWS):
     return f"p = {value:.2g}, the lowest possible"
 
 
+def _with_plain(search, levels) -> np.ndarray:
+    """The rows of the crossed search that have every level of ``levels`` (factor -> level)."""
+    mask = np.ones(len(search), bool)
+    for key, value in levels.items():
+        mask &= (search[key] == value).to_numpy()
+    return mask
+
+
 def plain_reading(search: pd.DataFrame) -> pd.Series:
     """The plain reading's row of the crossed search (:data:`PLAIN_ROW`).
 
@@ -103,9 +111,7 @@ def plain_reading(search: pd.DataFrame) -> pd.Series:
     ValueError
         ``search`` holds no such row, or more than one.
     """
-    mask = np.ones(len(search), bool)
-    for key, value in PLAIN_ROW.items():
-        mask &= (search[key] == value).to_numpy()
+    mask = _with_plain(search, PLAIN_ROW)
     if mask.sum() != 1:
         raise ValueError(f"`search` holds {int(mask.sum())} rows of the plain reading, not 1")
     return search[mask].iloc[0]
@@ -431,10 +437,7 @@ def discrepancies(directory=None) -> pd.DataFrame:
     from . import paper_tables
     search = _read(directory, "noise_readings")
     plain = plain_reading(search)
-    noise = np.ones(len(search), bool)
-    for key, value in PLAIN_ROW.items():
-        if key not in ("rig", "fill"):
-            noise &= (search[key] == value).to_numpy()
+    noise = _with_plain(search, {k: v for k, v in PLAIN_ROW.items() if k not in ("rig", "fill")})
     low, high = search.loc[noise, "magnitude_ratio"].agg(["min", "max"])
     fit = _fit_summary(directory)
     held = _read(directory, "forensic_held_out").set_index("held out")
