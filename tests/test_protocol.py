@@ -140,3 +140,21 @@ def test_aliases_are_solved_once_and_give_the_same_row(monkeypatch):
     np.testing.assert_allclose(direct.loc[0, stats].to_numpy(float),
                                table.loc[1, stats].to_numpy(float), rtol=1e-9)
     assert table.loc[2, stats].tolist() != table.loc[3, stats].tolist()
+
+
+def test_every_p_column_keeps_its_floor_and_the_search_reaches_it():
+    """The smallest p of each column on n realisations is its floor: 2 / (n + 1) for the
+    two-sided statistics, 1 / (n + 1) for the patterns and the combined p. Every committed p
+    is at least its floor, and the 100-realisation search reaches each floor."""
+    table = ps.load_search()
+    again = ps.load_search(name=ps.confidence.CONFIDENCE_FILE)
+    for column in ps.P_FLOORS:
+        assert table[column].min() == pytest.approx(ps.p_floor(column, ps.SEARCH_DRAWS), abs=1e-4)
+        floors = again["draws"].map(lambda n: ps.p_floor(column, n))
+        assert (again[column] >= floors - 1e-4).all(), column
+    assert ps.p_floor("p_spread_I", 100) == 2 * ps.p_floor("p_asterisks", 100)
+    with pytest.raises(ValueError, match="`column` must be one of"):
+        ps.p_floor("p_nothing", 100)
+    # a pattern's p is one tail of its likelihood: the paper's pattern least likely of all
+    own = np.log(np.linspace(0.1, 0.9, 100))
+    assert ps.pvalues._pattern_p(own, -10.0)[0] == pytest.approx(1 / 101)

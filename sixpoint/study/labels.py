@@ -8,22 +8,39 @@ it is, from :data:`RIGS`.
 
 from __future__ import annotations
 
-__all__ = ["RIGS", "SET_IN_ADVANCE", "rig_name", "TABLE_VERDICTS", "CLAIM_VERDICTS",
-           "PLAIN_READING"]
+__all__ = ["RIGS", "RIG_DESCRIPTIONS", "SET_IN_ADVANCE", "IN_DOUBT", "rig_name", "TABLE_VERDICTS",
+           "CLAIM_VERDICTS", "PLAIN_READING"]
 
-#: Rig key -> what the rig is, in words a reader of the paper follows without a glossary.
+#: Rig key -> the rig's one short name for readers, used by every notebook and the report.
 RIGS = {
     "guess_60cm": "the rig set in advance",
-    "in_view": "the rig set in advance, moved back until the object fits the image",
-    "scan_best": "the rig picked from a grid on Table II and the asterisks",
-    "centres_fit": "the rig fitted to Table II and the asterisks",
-    "forensic_fit": "the rig fitted to Tables I, III and IV with one shared pattern",
-    "mixed_joint": "the rig fitted to Tables I, III and IV with a shared and a per-view part",
+    "in_view": "the rig set in advance, moved back",
+    "scan_best": "the grid-picked rig",
+    "centres_fit": "the centres-fitted rig",
+    "forensic_fit": "the fit's rig",
+}
+
+#: Rig key -> what the rig is, in one sentence (where a name is first used).
+RIG_DESCRIPTIONS = {
+    "guess_60cm": "set by hand before any printed number was looked at: nine views about 10 "
+                  "degrees apart on a 60 cm circle (data/rig/parameters.json)",
+    "in_view": "the rig set in advance moved back to 107.4 cm, the smallest distance at which "
+               "a 50 cm object fits the 512 px image",
+    "scan_best": "the rig of a grid of rigs that best reproduces Table II's spurious roots and "
+                 "the asterisks, noise-free",
+    "centres_fit": "the nine camera centres fitted by least squares to Table II's spurious "
+                   "roots and the asterisks",
+    "forensic_fit": "the rig fitted together with one noise pattern to Tables I, III and IV "
+                    "(notebook 11)",
 }
 
 #: The rigs fixed before any printed number was looked at; every other rig was chosen or fitted
 #: on the printed tables, so a reading that passes on it has been helped by that choice.
 SET_IN_ADVANCE = ("guess_60cm", "in_view")
+
+#: The rigs whose standing is in doubt: chosen or fitted on the printed tables.  Each claim is
+#: reported with and without the readings on each of them.
+IN_DOUBT = ("scan_best", "centres_fit", "forensic_fit")
 
 #: The text's plain reading of its noise protocol, in words.
 PLAIN_READING = ("independent uniform noise in +-k px on every coordinate of every point, one "
@@ -47,11 +64,11 @@ def rig_name(key: str) -> str:
     Examples
     --------
     >>> rig_name("centres_fit")
-    'the rig fitted to Table II and the asterisks'
+    'the centres-fitted rig'
     >>> rig_name("nowhere")
     Traceback (most recent call last):
     ...
-    ValueError: `key` 'nowhere' is not a labelled rig; the rigs: ['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit', 'mixed_joint']
+    ValueError: `key` 'nowhere' is not a labelled rig; the rigs: ['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit']
     """
     if key not in RIGS:
         raise ValueError(f"`key` {key!r} is not a labelled rig; the rigs: {list(RIGS)}")

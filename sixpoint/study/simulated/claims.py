@@ -19,7 +19,8 @@ from .noise_readings import TABLE_NOISE_TRIPLETS, noise_covariance
 from .protocol import Reading, simulate, views_at
 
 __all__ = ["CLAIMS", "PAPER_PROBLEMS", "SHOWN", "NOTICED", "PRACTICAL", "claim_verdicts",
-           "claims_table", "practical_verdicts", "set_verdicts", "set_row"]
+           "claims_table", "practical_verdicts", "set_verdicts", "set_row", "PLAIN",
+           "combined_row"]
 
 #: The claims judged, in the paper's words, with where they stand.
 CLAIMS = {
@@ -199,44 +200,120 @@ def practical_verdicts(views, reading: Reading, draws=1000, rng=3, rig_label=Non
             "distance_helps": (rho < -0.3, rho)}
 
 
-def set_verdicts(members: pd.DataFrame, rigs: dict, draws=1000, rng=3) -> pd.DataFrame:
-    """Each claim of :data:`PRACTICAL` judged under every member of a confidence set
-    (``members``: rows of :func:`~.protocol.confidence_set` with a rig and every factor) on
-    its rig: one row per claim with its criterion, how many members it holds under, the range
-    of the number behind it, and the verdict -- "holds" under every member, "does not hold"
-    under none, "undetermined" where the members disagree.
+def set_verdicts(readings: pd.DataFrame, rigs: dict, draws=1000, rng=3,
+                 plain=None) -> pd.DataFrame:
+    """Each claim of :data:`PRACTICAL` judged under every reading not ruled out (``readings``:
+    rows of :func:`~.protocol.confidence_set` with a rig and every factor; those whose
+    ``member`` is False sit on a rig outside the text) on its rig, and under the plain reading
+    (``plain``: ``(rig label, Reading)``, default :data:`PLAIN`): one row per claim as
+    :func:`set_row` writes it.
 
     Examples
     --------
     >>> from sixpoint.study.simulated.rig import load_rigs
-    >>> from sixpoint.study.simulated.protocol import FACTORS
     >>> members = pd.DataFrame([{"rig": "in_view", **Reading().factors()}])
-    >>> set_verdicts(members, load_rigs(), draws=20)["claim"].tolist() == list(PRACTICAL)
-    True
+    >>> table = set_verdicts(members, load_rigs(), draws=20)
+    >>> table["claim"].tolist() == list(PRACTICAL), "plain reading" in table
+    (True, True)
     """
     from .protocol import FACTORS
     results = [practical_verdicts(rigs[row["rig"]], Reading(*(row[f] for f in FACTORS)), draws,
-                                  rng, row["rig"]) for _, row in members.iterrows()]
+                                  rng, row["rig"]) for _, row in readings.iterrows()]
+    rig, reading = PLAIN if plain is None else plain
+    plain_result = practical_verdicts(rigs[rig], reading, draws, rng, rig)
+    members = (readings["member"].to_numpy(bool) if "member" in readings
+               else np.ones(len(readings), bool))
     rows = []
     for claim, criterion in PRACTICAL.items():
         rows.append(set_row(claim, criterion, [r[claim][0] for r in results],
-                            [r[claim][1] for r in results]))
+                            [r[claim][1] for r in results], rigs=readings["rig"].tolist(),
+                            members=members, plain=plain_result[claim]))
     return pd.DataFrame.from_records(rows)
 
 
-def set_row(claim, criterion, holds, numbers) -> dict:
-    """One claim's row of :func:`set_verdicts` from whether it holds under each member
-    (``holds``) and the number behind it under each (``numbers``): "holds" under every member,
-    "does not hold" under none, "undetermined" where they disagree.
+#: The plain reading of the text, judged beside the set: uniform noise in +-k (half-width k),
+#: independent across views and points, one draw scaled by k, no rounding, every point, image
+#: scale 1, on the rig set in advance.
+PLAIN = ("guess_60cm", Reading(levels="scaled"))
+
+
+def _verdict(holds) -> str:
+    """ "holds" when every entry of ``holds`` does, "does not hold" when none does,
+    "undetermined" when they disagree, "none" when there is no entry."""
+    if not len(holds):
+        return "none"
+    return "holds" if holds.all() else "does not hold" if not holds.any() else "undetermined"
+
+
+def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=None) -> dict:
+    """One claim's row of :func:`set_verdicts` from whether it holds under each reading not
+    ruled out (``holds``) and the number behind it under each (``numbers``).
+
+    ``members`` (default all) marks the readings on rigs inside the text; the verdict is taken
+    over them: "holds" under every member, "does not hold" under none, "undetermined" where they
+    disagree.  With ``rigs`` (each reading's rig) the row also gives the count and verdict
+    without each rig whose standing is in doubt (:data:`~sixpoint.study.labels.IN_DOUBT`), and
+    with the readings on rigs outside the text added; with ``plain`` ((holds, number) under
+    the plain reading) the claim's outcome there.
 
     Examples
     --------
     >>> set_row("c", "a criterion", [True, False], [0.2, 0.05])["verdict"]
     'undetermined'
+    >>> row = set_row("c", "a criterion", [True, False, False], [0.2, 0.05, 0.01],
+    ...               rigs=["scan_best", "centres_fit", "centres_fit"],
+    ...               members=[True, True, False], plain=(False, 0.003))
+    >>> row["members it holds under"], row["without scan_best"], row["without centres_fit"]
+    ('1 of 2', '0 of 1: does not hold', '1 of 1: holds')
+    >>> row["with the readings on rigs outside the text"], row["plain reading"]
+    ('1 of 3: undetermined', 'False (0.003)')
     """
+    from ..labels import IN_DOUBT
     holds, numbers = np.asarray(holds, bool), np.asarray(numbers, float)
-    verdict = "holds" if holds.all() else "does not hold" if not holds.any() else "undetermined"
-    return {"claim": claim, "criterion": criterion,
-            "members it holds under": f"{int(holds.sum())} of {len(holds)}",
-            "number behind it": f"{np.min(numbers):.2g} to {np.max(numbers):.2g}",
-            "verdict": verdict}
+    members = np.ones(len(holds), bool) if members is None else np.asarray(members, bool)
+    kept, values = holds[members], numbers[members]
+    row = {"claim": claim, "criterion": criterion,
+           "members it holds under": f"{int(kept.sum())} of {len(kept)}",
+           "number behind it": (f"{np.min(values):.2g} to {np.max(values):.2g}" if len(values)
+                                else "-"),
+           "verdict": _verdict(kept)}
+    if rigs is not None:
+        rigs = np.asarray(rigs, object)
+        for rig in IN_DOUBT:
+            without = holds[members & (rigs != rig)]
+            row[f"without {rig}"] = f"{int(without.sum())} of {len(without)}: {_verdict(without)}"
+        row["with the readings on rigs outside the text"] = (
+            f"{int(holds.sum())} of {len(holds)}: {_verdict(holds)}")
+    if plain is not None:
+        row["plain reading"] = f"{bool(plain[0])} ({plain[1]:.2g})"
+    return row
+
+
+def combined_row(single: pd.DataFrame, readings: pd.DataFrame, plain: pd.DataFrame) -> dict:
+    """One claim's row of :func:`set_row` from rows judged one reading at a time (``single``:
+    one row per reading of ``readings``, in order, each as :func:`set_row` writes it for that
+    reading alone) and the row of the plain reading (``plain``, one row): whether it holds
+    under each and the number behind it, as those rows print it.
+
+    Examples
+    --------
+    >>> single = pd.DataFrame([set_row("c", "a criterion", [h], [v])
+    ...                        for h, v in ((True, 0.8), (False, 0.1))])
+    >>> readings = pd.DataFrame({"rig": ["scan_best", "centres_fit"], "member": [True, False]})
+    >>> plain = pd.DataFrame([set_row("c", "a criterion", [False], [0.0])])
+    >>> row = combined_row(single, readings, plain)
+    >>> row["members it holds under"], row["with the readings on rigs outside the text"]
+    ('1 of 1', '1 of 2: undetermined')
+    """
+    def number(text):
+        return float(str(text).split(" to ")[0])
+
+    holds = (single["verdict"] == "holds").to_numpy()
+    first = single.iloc[0]
+    members = (readings["member"].to_numpy(bool) if "member" in readings
+               else np.ones(len(readings), bool))
+    return set_row(first["claim"], first["criterion"], holds,
+                   [number(v) for v in single["number behind it"]],
+                   rigs=readings["rig"].tolist(), members=members,
+                   plain=(plain.iloc[0]["verdict"] == "holds",
+                          number(plain.iloc[0]["number behind it"])))

@@ -12,8 +12,10 @@ rig.
 
 Each reading is tested by Monte Carlo against fingerprints of the printed tables
 (:data:`FINGERPRINTS`), every test two-sided (a reading too quiet is as incompatible as one too
-noisy), with p = (r + 1) / (n + 1).  The fingerprints fall in two sets: the reading is chosen on
-the *selection* set (Tables I, III and IV) and checked on the *validation* set (Tables II and V
+noisy), with p = (r + 1) / (n + 1); the floor on n realisations is 2 / (n + 1) for a
+statistic's two tails and 1 / (n + 1) for a pattern's likelihood and a combined p
+(:data:`P_FLOORS`).  The fingerprints fall in two sets: the reading is chosen on the
+*selection* set (Tables I, III and IV) and checked on the *validation* set (Tables II and V
 and the asterisks), which played no part in the choice; each set's fingerprints are combined by
 their smallest p, calibrated by the same Monte Carlo (:func:`combined_p`).  Every reading tried
 stays in the table, and the number tried stands beside the best.
@@ -27,7 +29,7 @@ choice, its validation; ``python -m sixpoint.study.simulated.protocol`` runs it)
 from .readings import (Reading, crossed_readings, scaled_views, views_at, simulate, simulate_many,
                        FACTORS)
 from .fingerprints import (paper_fingerprints, FINGERPRINTS, SELECTION, VALIDATION)
-from .pvalues import (two_sided_p, combined_p, judge_reading)
+from .pvalues import (two_sided_p, combined_p, judge_reading, P_FLOORS, p_floor)
 from .search import (SEARCH_DRAWS, SEARCH_SEED, search, summary_by_rig, passing_levels,
                      best_readings, validate, judged_readings, independent_counterpart, choose,
                      load_search, format_search, FAMILIES, SEARCH_FILE)
@@ -39,8 +41,8 @@ from .command import main
 __all__ = [
     "Reading", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many",
     "FACTORS", "paper_fingerprints", "FINGERPRINTS", "SELECTION", "VALIDATION", "two_sided_p",
-    "combined_p", "judge_reading", "SEARCH_DRAWS", "SEARCH_SEED", "search", "summary_by_rig",
-    "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart",
+    "combined_p", "judge_reading", "P_FLOORS", "p_floor", "SEARCH_DRAWS", "SEARCH_SEED", "search",
+    "summary_by_rig", "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart",
     "choose", "load_search", "format_search", "main", "FAMILIES", "SEARCH_FILE", "entry_bands",
     "entry_verdicts", "search_verdict", "ALPHA", "amplitude", "distinct_readings", "confirm",
     "confidence_set", "excluded_levels", "set_summary"]

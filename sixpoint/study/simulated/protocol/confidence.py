@@ -1,16 +1,19 @@
-"""The verdict as a confidence set: every (rig, reading) that the combined, calibrated test over
-all fingerprints does not reject.
+"""The readings not ruled out: every (rig, reading) that the combined, calibrated test over all
+fingerprints does not reject, on a rig inside the text's constraints.
 
 With one set of printed tables and a grid of candidate readings, the answer is the set of
-readings not rejected at 5 %, not the single best: only one reading is true, so no correction
-across readings is due, and the set covers it with probability 95 %.  Each reading's ``p_all``
-is the smallest p of all eight fingerprints, calibrated by the same Monte Carlo
-(:func:`~.pvalues.combined_p`).  Readings that cannot be told apart are one: without rounding,
-+-k read as the full width at image scale f is +-k as the half-width at 2f, so the width and the
-image scale enter as one *amplitude* (the noise's sd relative to the image scale, in pixels of
-an image a 50 cm object fills), and aliased rows are kept once.  Rows whose p lies near the
-threshold are judged again on fresh realisations (:func:`confirm`), each look's verdict its
-own, and every p carries its Monte Carlo standard error.
+readings not rejected at 5 %, not the single best.  A reading the test rejects is ruled out at
+5 % on its rig; the set itself has no stated coverage, since most of its rigs were chosen or
+fitted on the same printed tables.  Each reading's ``p_all`` is the smallest p of all eight
+fingerprints, calibrated by the same Monte Carlo (:func:`~.pvalues.combined_p`).  A reading
+on a rig outside the text's constraints at its image scale
+(:func:`~sixpoint.study.simulated.rig_standing.inside_the_text`) is never a member: it is
+reported apart (``rig inside the text`` False).  Readings that cannot be told apart are one:
+without rounding, +-k read as the full width at image scale f is +-k as the half-width at 2f,
+so the width and the image scale enter as one *amplitude* (the noise's sd relative to the
+image scale, in pixels of an image a 50 cm object fills), and aliased rows are kept once.
+Rows whose p lies near the threshold are judged again on fresh realisations (:func:`confirm`),
+each look's verdict its own, and every p carries its Monte Carlo standard error.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..rig_standing import inside_the_text
 from .readings import FACTORS
 from .search import _judged, _pairs
 
@@ -60,20 +64,29 @@ def amplitude(table: pd.DataFrame) -> pd.Series:
 def distinct_readings(table: pd.DataFrame) -> pd.DataFrame:
     """The rows of :func:`~.search.search` with aliases kept once: rows without rounding that
     share the rig, the amplitude and every other factor draw the same noise relative to the
-    image, so the first of them stands for all (an ``amplitude`` column is added).
+    image, so the first of them stands for all (an ``amplitude`` column is added).  Its
+    ``rig inside the text`` column says whether the reading, at one of its aliases' image
+    scales, keeps the text's constraints on the rig
+    (:func:`~sixpoint.study.simulated.rig_standing.inside_the_text`): the aliases give the same
+    p, and the points stay inside the image at the smaller scale.
 
     Examples
     --------
-    >>> t = pd.DataFrame({"rig": ["a"] * 2, "distribution": ["uniform"] * 2,
-    ...                   "width": ["width", "half-width"], "views": ["shared"] * 2,
+    >>> t = pd.DataFrame({"rig": ["forensic_fit"] * 2, "distribution": ["uniform"] * 2,
+    ...                   "width": ["half-width", "width"], "views": ["shared"] * 2,
     ...                   "levels": ["scaled"] * 2, "rounding": ["none"] * 2,
-    ...                   "points": ["all"] * 2, "fill": [0.5, 1.0]})
-    >>> len(distinct_readings(t))
-    1
+    ...                   "points": ["all"] * 2, "fill": [1.0, 0.5]})
+    >>> kept = distinct_readings(t)
+    >>> len(kept), float(kept.loc[0, "fill"]), bool(kept.loc[0, "rig inside the text"])
+    (1, 1.0, True)
     """
     table = table.assign(amplitude=amplitude(table))
+    inside = pd.Series([inside_the_text(rig, fill) for rig, fill in zip(table["rig"], table["fill"])],
+                       index=table.index)
     key = ["rig", "amplitude"] + [f for f in FACTORS if f not in ("width", "fill")]
     rounded = table["rounding"] != "none"
+    group = table[key].astype(str).agg("/".join, axis=1).where(~rounded, table.index.astype(str))
+    table = table.assign(**{"rig inside the text": inside.groupby(group).transform("any")})
     kept = table[rounded | ~table.duplicated(key)]
     return kept.reset_index(drop=True)
 
@@ -110,7 +123,8 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
 
     A reading is judged on its last look.  Under the true reading each look's p is uniform, so
     it is rejected with probability about 2/101 (a first look at 1-2 of 100) plus 0.05 times
-    the chance of a later look (about 0.18): near 0.03, and the set covers it with at least 95 %.
+    the chance of a later look (about 0.18): near 0.03, so the looks together keep the test's
+    level below 5 %.
 
     Examples
     --------
@@ -150,17 +164,20 @@ def _rows_in(table, rows):
 def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
                    draws=100, alpha=ALPHA) -> pd.DataFrame:
     """Every distinct (rig, reading) with its final ``p_all`` (the second look's where there is
-    one), the realisations it rests on, its Monte Carlo standard error, and ``member``: not
-    rejected at ``alpha``.
+    one), the realisations it rests on, its Monte Carlo standard error, ``not ruled out``
+    (not rejected at ``alpha``), ``rig inside the text`` (:func:`distinct_readings`) and
+    ``member``: not ruled out on a rig inside the text.  A reading not ruled out on a rig
+    outside the text is never a member; it is counted apart (:func:`set_summary`).
 
     Examples
     --------
-    >>> t = pd.DataFrame({"rig": ["a", "a"], "distribution": ["uniform"] * 2,
-    ...                   "width": ["half-width"] * 2, "views": ["shared", "independent"],
-    ...                   "levels": ["scaled"] * 2, "rounding": ["none"] * 2,
-    ...                   "points": ["all"] * 2, "fill": [1.0, 1.0], "p_all": [0.3, 0.01]})
-    >>> confidence_set(t)["member"].tolist()
-    [True, False]
+    >>> t = pd.DataFrame({"rig": ["scan_best", "scan_best", "centres_fit"],
+    ...                   "distribution": ["uniform"] * 3, "width": ["half-width"] * 3,
+    ...                   "views": ["shared", "independent", "shared"], "levels": ["scaled"] * 3,
+    ...                   "rounding": ["none"] * 3, "points": ["all"] * 3, "fill": [1.0] * 3,
+    ...                   "p_all": [0.3, 0.01, 0.4]})
+    >>> confidence_set(t)[["not ruled out", "member"]].values.tolist()
+    [[True, True], [False, False], [True, False]]
     """
     out = distinct_readings(table)
     out["draws"] = draws
@@ -173,14 +190,16 @@ def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
                                    if "draws" in again else CONFIRM_DRAWS)
     p = out["p_all"].to_numpy(float)
     out["p_all_se"] = _standard_error(p, out["draws"].to_numpy(float))
-    out["member"] = out["p_all"] > alpha
+    out["not ruled out"] = out["p_all"] > alpha
+    out["member"] = out["not ruled out"] & out["rig inside the text"]
     return out
 
 
 def excluded_levels(members: pd.DataFrame) -> pd.DataFrame:
     """For each level of each factor (the rig and the amplitude too): the distinct readings
     tried and the members of the set (``members``: :func:`confidence_set`); a level with none
-    is excluded at 95 %.
+    is ``excluded``: every reading with it is ruled out at 5 % on its rig, or sits on a rig
+    outside the text.
 
     Examples
     --------
@@ -202,16 +221,24 @@ def excluded_levels(members: pd.DataFrame) -> pd.DataFrame:
 
 
 def set_summary(members: pd.DataFrame, alpha=ALPHA) -> dict:
-    """The set in numbers: distinct readings tried, members, and how many of them lie within two
-    Monte Carlo standard errors of the threshold (the count's uncertainty).
+    """The set in numbers: distinct readings tried, members, how many of them lie within two
+    Monte Carlo standard errors of the threshold (the count's uncertainty), and the readings
+    not ruled out on rigs outside the text (never members; counted apart, where the table has
+    the column).
 
     Examples
     --------
-    >>> s = pd.DataFrame({"member": [True, False, True], "p_all": [0.5, 0.01, 0.055],
-    ...                   "p_all_se": [0.02, 0.01, 0.007]})
+    >>> s = pd.DataFrame({"member": [True, False, True, False], "p_all": [0.5, 0.01, 0.055, 0.3],
+    ...                   "p_all_se": [0.02, 0.01, 0.007, 0.05],
+    ...                   "not ruled out": [True, False, True, True]})
     >>> set_summary(s)
-    {'tried': 3, 'members': 2, 'borderline': 1}
+    {'tried': 4, 'members': 2, 'borderline': 1, 'not ruled out, on rigs outside the text': 1}
     """
+    kept = members["member"]
     near = _within_two(members["p_all"], members["p_all_se"], alpha)
-    return {"tried": int(len(members)), "members": int(members["member"].sum()),
-            "borderline": int(near.sum())}
+    summary = {"tried": int(len(members)), "members": int(kept.sum()),
+               "borderline": int(near.sum())}
+    if "not ruled out" in members:
+        summary["not ruled out, on rigs outside the text"] = int(
+            (members["not ruled out"] & ~kept).sum())
+    return summary

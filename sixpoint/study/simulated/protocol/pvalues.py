@@ -1,6 +1,20 @@
-"""The two-sided Monte Carlo tests of a reading: each fingerprint's p = (r + 1) / (n + 1), both
-tails (a reading too quiet is as incompatible as one too noisy), and a set's p-values combined
-by their smallest, calibrated by the same Monte Carlo (:func:`combined_p`)."""
+"""The Monte Carlo tests of a reading: each fingerprint's p = (r + 1) / (n + 1), and a set's
+p-values combined by their smallest, calibrated by the same Monte Carlo (:func:`combined_p`).
+
+Each test can reject a reading too quiet as well as one too noisy, but they count their tails
+differently, so their floors on n realisations differ (:data:`P_FLOORS`):
+
+- the six statistics of a number (``p_linearity_III_IV``, ``p_spread_I``, ``p_offset_I``,
+  ``p_magnitude_III_V``, ``p_linearity_V``, ``p_agreement_II``) are two-sided,
+  2 min(P(X <= x), P(X >= x)) with each tail (r + 1) / (n + 1) (:func:`two_sided_p`): their
+  floor is 2 / (n + 1), 0.0198 on 100 realisations, 0.0066 on 300, 0.0020 on 1000;
+- the two patterns (``p_asterisks``, ``p_counts_II``) are judged by their likelihood: the share
+  of realisations at most as likely as the paper's pattern, (r + 1) / (n + 1), one tail of the
+  likelihood, which a pattern too regular or too irregular both reach: floor 1 / (n + 1),
+  0.0099 on 100, 0.0033 on 300, 0.0010 on 1000;
+- the combined p (``p_selection``, ``p_validation``, ``p_all``) is the share of realisations
+  whose own smallest p is at most the paper's, (r + 1) / (n + 1): floor 1 / (n + 1).
+"""
 
 from __future__ import annotations
 
@@ -9,7 +23,36 @@ import numpy as np
 from .fingerprints import (FINGERPRINTS, SELECTION, VALIDATION, _asterisk_mask, _printed_tables,
                            _statistics, paper_fingerprints)
 
-__all__ = ["two_sided_p", "combined_p", "judge_reading"]
+__all__ = ["two_sided_p", "combined_p", "judge_reading", "P_FLOORS", "p_floor"]
+
+#: Each p column's smallest value on n realisations, as (count of the paper itself) / (n + 1).
+P_FLOORS = {**{f"p_{name}": 2 for name in ("linearity_III_IV", "spread_I", "offset_I",
+                                           "magnitude_III_V", "linearity_V", "agreement_II")},
+            **{f"p_{name}": 1 for name in ("asterisks", "counts_II", "selection", "validation",
+                                           "all")}}
+
+
+def p_floor(column: str, draws: int) -> float:
+    """The smallest p the test of ``column`` (a p column of the search) reaches on ``draws``
+    realisations: 2 / (draws + 1) for the two-sided statistics, 1 / (draws + 1) for the
+    patterns and the combined p (:data:`P_FLOORS`).
+
+    Raises
+    ------
+    ValueError
+        ``column`` is not a p column of the search.
+
+    Examples
+    --------
+    >>> round(p_floor("p_spread_I", 100), 4), round(p_floor("p_all", 100), 4)
+    (0.0198, 0.0099)
+    >>> round(p_floor("p_spread_I", 300), 4)
+    0.0066
+    """
+    if column not in P_FLOORS:
+        raise ValueError(f"`column` must be one of {list(P_FLOORS)}, got {column!r}")
+    return P_FLOORS[column] / (draws + 1)
+
 
 def two_sided_p(sample, observed) -> float:
     """Monte Carlo two-sided p-value: ``min(1, 2 min(P(X <= x), P(X >= x)))`` with each tail
