@@ -122,8 +122,8 @@ def test_table_seven_layout_prints_the_papers_sets():
 def test_reading_words_name_rigs_in_words():
     words = reproduce.reading_words(FEW)
     assert "the rig set in advance" in words[0]
-    assert words[1].startswith("The readings not ruled out: 2, each on its own rig: 1 on the rig "
-                               "picked from a grid")
+    assert words[1].startswith("The readings not ruled out: 2, each on its own rig: 1 on the "
+                               "grid-picked rig")
     assert "fitted for Tables I, III and IV, and predicted for Tables II and V" in words[2]
 
 

@@ -5,9 +5,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sixpoint.study.labels import IN_DOUBT, RIGS
+from sixpoint.study.labels import RIGS
 from sixpoint.study.report import FIGURES_DIR
 from sixpoint.study.simulated import protocol as ps, rig_standing as rs
+from sixpoint.study.simulated.rig_standing import IN_DOUBT
 from sixpoint.study.simulated.rig import load_rigs, rig_views
 
 
@@ -35,7 +36,7 @@ def test_the_standing_of_every_rig():
     """The numbers of issue 39: the rigs set in advance and the grid-picked rig 8.5-10.3
     degrees, inside; the centres-fitted rig 2.5, outside; the fit's rig 13.0 with its points to
     534.6 px at fill 1, outside there and inside at the smaller scales."""
-    table = rs.rig_standing()
+    table = rs.rig_standing(names=RIGS)
     assert list(table.index) == list(load_rigs())
     for label in ("guess_60cm", "in_view", "scan_best"):
         assert (table.loc[label, "smallest interval (deg)"],

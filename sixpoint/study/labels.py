@@ -8,7 +8,7 @@ it is, from :data:`RIGS`.
 
 from __future__ import annotations
 
-__all__ = ["RIGS", "RIG_DESCRIPTIONS", "SET_IN_ADVANCE", "IN_DOUBT", "rig_name", "TABLE_VERDICTS",
+__all__ = ["RIGS", "RIG_DESCRIPTIONS", "SET_IN_ADVANCE", "rig_name", "TABLE_VERDICTS",
            "CLAIM_VERDICTS", "PLAIN_READING"]
 
 #: Rig key -> the rig's one short name for readers, used by every notebook and the report.
@@ -37,10 +37,6 @@ RIG_DESCRIPTIONS = {
 #: The rigs fixed before any printed number was looked at; every other rig was chosen or fitted
 #: on the printed tables, so a reading that passes on it has been helped by that choice.
 SET_IN_ADVANCE = ("guess_60cm", "in_view")
-
-#: The rigs whose standing is in doubt: chosen or fitted on the printed tables.  Each claim is
-#: reported with and without the readings on each of them.
-IN_DOUBT = ("scan_best", "centres_fit", "forensic_fit")
 
 #: The text's plain reading of its noise protocol, in words.
 PLAIN_READING = ("independent uniform noise in +-k px on every coordinate of every point, one "

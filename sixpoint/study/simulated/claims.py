@@ -252,7 +252,7 @@ def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=Non
     ``members`` (default all) marks the readings on rigs inside the text; the verdict is taken
     over them: "holds" under every member, "does not hold" under none, "undetermined" where they
     disagree.  With ``rigs`` (each reading's rig) the row also gives the count and verdict
-    without each rig whose standing is in doubt (:data:`~sixpoint.study.labels.IN_DOUBT`), and
+    without each rig whose standing is in doubt (:data:`.rig_standing.IN_DOUBT`), and
     with the readings on rigs outside the text added; with ``plain`` ((holds, number) under
     the plain reading) the claim's outcome there.
 
@@ -268,7 +268,7 @@ def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=Non
     >>> row["with the readings on rigs outside the text"], row["plain reading"]
     ('1 of 3: undetermined', 'False (0.003)')
     """
-    from ..labels import IN_DOUBT
+    from .rig_standing import IN_DOUBT
     holds, numbers = np.asarray(holds, bool), np.asarray(numbers, float)
     members = np.ones(len(holds), bool) if members is None else np.asarray(members, bool)
     kept, values = holds[members], numbers[members]

@@ -36,8 +36,8 @@ import pandas as pd
 
 from .rig import load_rigs, rig_centres, rig_parameters, variant_overrides
 
-__all__ = ["INTERVAL_DEG", "IMAGE_PX", "FILLS", "CONSTRAINTS", "REBUILT_BY", "intervals_deg",
-           "points_extent", "rig_standing", "inside_the_text"]
+__all__ = ["INTERVAL_DEG", "IMAGE_PX", "FILLS", "CONSTRAINTS", "REBUILT_BY", "IN_DOUBT",
+           "intervals_deg", "points_extent", "rig_standing", "inside_the_text"]
 
 #: The range an interval seen from the object may take: "10 degree" at one significant figure.
 INTERVAL_DEG = (5.0, 15.0)
@@ -67,9 +67,16 @@ REBUILT_BY = {
                   "looked at; rig.write_rig writes its cameras",
     "in_view": "rig.object_in_view_radius of the rig set in advance (fit.variants)",
     "scan_best": "fit.grid.scan, the grid's best rig (fit.variants)",
-    "centres_fit": "python -m sixpoint.study.simulated.fit.rig_centres (data/rig/centres_fit.json)",
+    "centres_fit": "python -m sixpoint.study.simulated.fit.rig_centres, then its --refine until "
+                   "the profiles find nothing lower (data/rig/centres_fit.json)",
     "forensic_fit": "python -m sixpoint.study.simulated.fit.forensic (data/rig/forensic_fit.json)",
 }
+
+
+#: The rigs whose standing is in doubt: chosen or fitted on the printed tables (the grid's pick on
+#: Table II and the asterisks, the centres fitted to them, the rig fitted with a pattern to Tables
+#: I, III and IV).  Each claim is reported with and without the readings on each of them.
+IN_DOUBT = ("scan_best", "centres_fit", "forensic_fit")
 
 
 @functools.cache
@@ -163,13 +170,13 @@ def inside_the_text(label: str, fill: float) -> bool:
     return geometry and fills[fill][2]
 
 
-def rig_standing(labels=None) -> pd.DataFrame:
+def rig_standing(labels=None, names=None) -> pd.DataFrame:
     """Every labelled rig (default: those of ``data/rig/variants.json`` and the rig set in
-    advance) against the text: its reader's name, the smallest and largest interval seen from
-    the object and the three groups' means (degrees), the six points' extent at each image
-    scale of the search (px), the 50 cm object's size at the rig's own focal length and
-    distance (px), whether it stands inside the text (and at which scales) with the reason,
-    and how it is rebuilt.
+    advance) against the text: its reader's name (``names``, key -> name, where given), the
+    smallest and largest interval seen from the object and the three groups' means (degrees),
+    the six points' extent at each image scale of the search (px), the 50 cm object's size at
+    the rig's own focal length and distance (px), whether it stands inside the text (and at
+    which scales) with the reason, and how it is rebuilt.
 
     Examples
     --------
@@ -177,7 +184,6 @@ def rig_standing(labels=None) -> pd.DataFrame:
     >>> table.loc["centres_fit", "inside the text"], table.loc["scan_best", "inside the text"]
     ('no', 'yes')
     """
-    from ..labels import rig_name
     labels = list(load_rigs()) if labels is None else list(labels)
     rows = []
     for label in labels:
@@ -185,7 +191,7 @@ def rig_standing(labels=None) -> pd.DataFrame:
         geometry, reasons, fills = _standing(label)
         parameters = _parameters(label)
         first, second, third = _group_means(angles)
-        row = {"rig": label, "name": rig_name(label),
+        row = {"rig": label, **({} if names is None else {"name": names[label]}),
                "smallest interval (deg)": round(float(angles.min()), 1),
                "largest interval (deg)": round(float(angles.max()), 1),
                "groups 1-3, 4-6, 7-9 (deg)": f"{first:.1f}, {second:.1f}, {third:.1f}"}
