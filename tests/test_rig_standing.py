@@ -107,3 +107,20 @@ def test_the_views_of_a_rig_do_not_depend_on_the_standing():
     rs.rig_standing()
     np.testing.assert_array_equal(load_rigs()["guess_60cm"], before)
     np.testing.assert_array_equal(before, rig_views())
+
+
+def test_the_claims_count_the_readings_with_and_without_each_rig_in_doubt():
+    """claims_on_the_set.csv counts, for every claim, the members of confidence_set.csv, those
+    left without each rig in doubt, all readings not ruled out, and gives the plain reading's
+    outcome with its number."""
+    readings = pd.read_csv(FIGURES_DIR / "confidence_set.csv", index_col=0)
+    members = readings[readings["member"]]
+    on_set = pd.read_csv(FIGURES_DIR / "claims_on_the_set.csv")
+    for _, row in on_set.iterrows():
+        assert row["members it holds under"].endswith(f" of {len(members)}")
+        for rig in IN_DOUBT:
+            left = int((members["rig"] != rig).sum())
+            assert row[f"without {rig}"].split(":")[0].endswith(f" of {left}"), (row["claim"], rig)
+        assert row["with the readings on rigs outside the text"].split(":")[0].endswith(
+            f" of {len(readings)}")
+        assert row["plain reading"].split(" ")[0] in ("True", "False")

@@ -67,8 +67,9 @@ REBUILT_BY = {
                   "looked at; rig.write_rig writes its cameras",
     "in_view": "rig.object_in_view_radius of the rig set in advance (fit.variants)",
     "scan_best": "fit.grid.scan, the grid's best rig (fit.variants)",
-    "centres_fit": "python -m sixpoint.study.simulated.fit.rig_centres, then its --refine until "
-                   "the profiles find nothing lower (data/rig/centres_fit.json)",
+    "centres_fit": "python -m sixpoint.study.simulated.fit.rig_centres, then --refine "
+                   "(data/rig/centres_fit.json); not exactly: from scratch the profile walk "
+                   "passes the committed rig and ends on the 80 degree elevation bound",
     "forensic_fit": "python -m sixpoint.study.simulated.fit.forensic (data/rig/forensic_fit.json)",
 }
 
