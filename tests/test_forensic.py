@@ -139,11 +139,10 @@ def test_each_held_out_group_has_a_baseline_under_the_same_rule():
     """Table II's true roots: the printed row 4,5,6 of Table I agrees on 7 of the 9 values
     within the fit's tolerance (gamma of 4,6,7 and 5,6,7 miss), the fit on all 9."""
     best = forensic.load_fit().iloc[0]
-    table = forensic.held_out_verdicts(forensic.predictions(best), forensic.fit_summary(best))
-    table = table.set_index("held out")
+    table = forensic.held_out_verdicts(best, draws=19).set_index("held out")
     row = table.loc["Table II, the true roots (4,6,7 5,6,7 4,5,7)"]
-    assert (row["agree"], row["baseline agrees"], row["fit beats baseline"]) == ("9 of 9", "7 of 9",
-                                                                                True)
+    assert (row["agree"], row["miss"], row["baseline agrees"], row["fit beats baseline"]) == (
+        "9 of 9", "0 of 9", "7 of 9", True)
     from sixpoint.study.paper_tables import load_paper_table
     printed = load_paper_table(2)
     tolerance = float(row["rule"].split()[-1])
@@ -154,3 +153,82 @@ def test_each_held_out_group_has_a_baseline_under_the_same_rule():
     assert f"{int(hits.sum())} of {hits.size}" == row["baseline agrees"]
     # a baseline as good as the fit is not beaten
     assert not table.loc["asterisks of Table V", "fit beats baseline"]
+
+
+def test_the_held_out_hits_are_those_of_the_predictions_table():
+    """The batched hits of the fitted pattern count what :func:`forensic.predictions` shows,
+    group by group, under the rules in words."""
+    best = forensic.load_fit().iloc[0]
+    p = forensic.predictions(best)
+    tolerance = forensic.fit_summary(best, p)["largest_residual"]
+    hits = forensic.held_out_hits(best)
+    two = p[p["table"] == "II"]
+    true = two[(two["root"] == 1) & (two["row"] != "4,5,6")]
+    spurious = two[two["root"] > 1]
+    relative = (np.abs(spurious["difference"]) / np.abs(spurious["printed"])).fillna(np.inf)
+    counts = two.drop_duplicates("row")
+    printed_counts = two.groupby("row", sort=False)["root"].max()
+    stars = p[p["table"].isin(["I", "III", "IV"]) & p["printed_unique"].notna()
+              & ~((p["table"] == "I") & (p["row"] == "1,3,5"))].drop_duplicates(["table", "row"])
+    five = p[p["table"] == "V"]
+    expected = {
+        "Table V, every value": int((np.abs(five["difference"]) <= tolerance).sum()),
+        "Table II, the true roots (4,6,7 5,6,7 4,5,7)":
+            int((np.abs(true["difference"]) <= tolerance).sum()),
+        "Table II, the spurious roots": int((relative <= 0.1).sum()),
+        "Table II, the number of real roots":
+            int((counts["predicted_count"].to_numpy()
+                 == printed_counts[counts["row"]].to_numpy()).sum()),
+        "asterisks of Tables I, III, IV":
+            int((stars["printed_unique"].astype(bool) == stars["predicted_unique"]).sum()),
+        "asterisks of Table V": int((five.drop_duplicates("row")["printed_unique"].astype(bool)
+                                     == five.drop_duplicates("row")["predicted_unique"]).sum()),
+    }
+    assert {g: int(hits[g].sum()) for g in forensic.HELD_OUT_GROUPS} == expected
+    assert [hits[g].size for g in forensic.HELD_OUT_GROUPS] == [18, 9, 12, 4, 18, 6]
+
+
+def test_the_random_pattern_baseline_can_match_the_fit_and_its_p_is_a_share():
+    """Random patterns the fitted pattern itself reach every hit of the fit: then every draw
+    counts and p is 1; drawn at random they reach Table V's 3 hits in none of 999 draws."""
+    best = forensic.load_fit().iloc[0]
+    fitted = np.asarray(best["pattern"], float).reshape(1, 6, 2)
+    same = forensic.held_out_hits(best, np.repeat(fitted, 3, axis=0))
+    own = forensic.held_out_hits(best)
+    for group in forensic.HELD_OUT_GROUPS:
+        np.testing.assert_array_equal(same[group], np.repeat(own[group], 3, axis=0))
+    zero = forensic.held_out_hits(best, np.zeros((1, 6, 2)))
+    assert int(zero["Table V, every value"].sum()) == 0          # no pattern: the truth, 0 hits
+    table = forensic.held_out_verdicts(best).set_index("held out")
+    row = table.loc["Table V, every value"]
+    assert (row["agree"], row["miss"], row["random as many"]) == ("3 of 18", "15 of 18",
+                                                                  "0 of 999")
+    assert row["p random"] == pytest.approx(1 / 1000)
+    spurious = table.loc["Table II, the spurious roots"]
+    assert spurious["random as many"] == "999 of 999" and spurious["p random"] == 1.0
+    with pytest.raises(ValueError, match="patterns"):
+        forensic.held_out_hits(best, np.zeros((6, 2)))
+
+
+def test_the_committed_held_out_table_is_the_codes():
+    from sixpoint.study.report import FIGURES_DIR
+    best = forensic.load_fit().iloc[0]
+    committed = (FIGURES_DIR / "forensic_held_out.csv").read_text()
+    assert committed == forensic.held_out_verdicts(best).round(6).to_csv()
+
+
+def test_the_fit_summary_says_where_the_rig_leaves_the_texts_constraints():
+    """The fitted rig: four bounds and points outside the image; a rig inside every bound with
+    its points in the image is said to keep the constraints."""
+    best = forensic.load_fit().iloc[0]
+    summary = forensic.fit_summary(best)
+    assert summary["on_bounds"].startswith("radius_cm on its lower bound, 50 cm")
+    assert (summary["largest_pixel_px"], summary["inside_the_text_constraints"]) == (534.6, False)
+    inside = best.copy()
+    for name, value in zip(forensic.PARAMETERS, [5.0, 9.0, 7.0, 100.0, 10.0, 0.0, 0.0, 10.0, 10.0,
+                                                 10.0]):
+        inside[name] = value
+    other = forensic.fit_summary(inside)
+    assert other["on_bounds"] == "none" and other["inside_the_text_constraints"]
+    assert other["largest_pixel_px"] < 512
+    assert forensic.fit_summary_table(best)["rms_over_rounding"] == "890"

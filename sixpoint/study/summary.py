@@ -511,34 +511,69 @@ def printed_deviation_rms() -> float:
 
 
 def identifiability(directory=None) -> pd.DataFrame:
-    """What the printed numbers can identify, in words, from ``fit_identifiability.csv`` and
-    ``forensic_fit_summary.csv``: the fit's parameters that move its fitted values, its null
-    directions, and the independent numbers each printed series of Tables III-V carries above
-    the fit's residual level.
+    """What the printed numbers can identify, in words that follow from the numbers of
+    ``fit_identifiability.csv`` (the spectra), ``fit_identifiability_bounds.csv`` (the moves off
+    the bounds) and ``forensic_fit_summary.csv``: the parameters a bound fixes and how the fitted
+    values move off it, the directions the printed numbers pin within the uncertainty the fit's
+    residual leaves, those that move nothing, where the points fall, and the independent numbers
+    each printed series of Tables III-V carries above the noise floor.
 
     Examples
     --------
     >>> table = identifiability()
-    >>> table.loc["parameters that move the fitted values", "value"]
-    '18 of 22'
+    >>> table.loc["directions the printed numbers pin", "value"]
+    '11 of 16'
+    >>> table.loc["Table III: independent numbers above the noise", "value"]
+    '1 of 3'
     """
     spectra = _read(directory, "fit_identifiability")
-    rms = float(_fit_summary(directory)["rms_residual"])
+    moves = _read(directory, "fit_identifiability_bounds")
+    fit = _fit_summary(directory)
+    rms = float(fit["rms_residual"])
     jacobian = spectra[spectra["spectrum"] == "Jacobian of the fitted values"]
-    moving = jacobian["above level"].astype(str) == "True"
+    above = jacobian["above level"].astype(str) == "True"
+    moving = jacobian["uncertainty"].notna()
+    pinned = int((above & moving).sum())
+    loose = jacobian.loc[moving & ~above, "uncertainty"]
     null = jacobian.loc[~moving, "direction"].value_counts(sort=False)
-    rows = {"parameters that move the fitted values":
-            (f"{int(moving.sum())} of {len(jacobian)}",
-             f"singular values of the Jacobian above {jacobian['level'].iloc[0]:.0e} of the "
-             "largest, at the fit's optimum"),
-            "directions that move none": ("; ".join(f"{d}: {n}" for d, n in null.items()),
-                                          "parameter directions that change no fitted value"),
+    steps = moves[moves["move"].str.contains("step")]
+    flat = steps[steps["largest change per unit"] == 0]
+    tied = steps["move"].str.split(" down| up").str[0].str.count("step")
+    kink = ("a null direction: " + "; ".join(flat["move"]) if len(flat) else
+            "a kink, not a null direction: " + "; ".join(
+                f"{n} step{'s' if n > 1 else ''} moved, {c:.2g} per {u}" for n, c, u in
+                zip(tied, steps["largest change per unit"], steps["unit"])))
+    bounds = str(fit.get("on_bounds", "none"))
+    reach, width = float(fit["largest_pixel_px"]), int(float(fit["image_px"]))
+    rows = {"parameters fixed by a bound":
+            (f"{int(float(fit['parameters'])) - len(jacobian)} of {int(float(fit['parameters']))}"
+             f": {bounds}", "the bound sets them, not the printed numbers"),
+            "the steps tied on their bound":
+            (kink if len(steps) > 1 else "no tie", "each allowed move off the bound, one-sided; "
+             "the largest change of a fitted value"),
+            "directions the printed numbers pin":
+            (f"{pinned} of {int(moving.sum())}",
+             f"the uncertainty the rms residual {rms:.2g} leaves along each is below "
+             f"{float(jacobian['level'].iloc[0]) / rms:g} cm, degree or px"
+             + (f"; the others leave {loose.min():.2g} to {loose.max():.2g}" if len(loose)
+                else "")),
+            "directions that move none": ("; ".join(f"{d}: {n}" for d, n in null.items())
+                                          or "none", "changes below the rounding"),
             "the fit's rms residual": (f"{rms:.2g}",
                                        f"{100 * rms / printed_deviation_rms():.0f} % of the "
-                                       "printed deviations' rms")}
+                                       f"printed deviations' rms, {fit['rms_over_rounding']} "
+                                       "times their rounding"),
+            "the points in the image":
+            (f"out to {reach:g} px in a {width} px image" if reach > width else
+             f"inside the {width} px image",
+             "the fitted rig is outside the text's constraints" if reach > width else
+             "the text's constraint holds")}
     for table in ("III", "IV", "V"):
         series = spectra[spectra["spectrum"] == f"Table {table}"]
-        above = int((series["above level"].astype(str) == "True").sum())
-        rows[f"Table {table}: independent numbers above the residual"] = (
-            f"{above} of {len(series)}", "singular values of its 6 levels x 3 deviations")
+        count = int((series["above level"].astype(str) == "True").sum())
+        rows[f"Table {table}: independent numbers above the noise"] = (
+            f"{count} of {len(series)}",
+            f"singular values of its 6 levels x 3 deviations above "
+            f"{float(series['level'].iloc[0]):.2g}, the median largest of independent noise at "
+            "the fit's rms")
     return pd.DataFrame(rows, index=["value", "what"]).T

@@ -42,6 +42,7 @@ from scipy.optimize import least_squares
 from scipy.stats import qmc
 
 from ....batch import solve_three_views_batch
+from ...report import significant
 from ..rig import interval_steps
 from ...paper_tables import (DATA_DIR, NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth, load_paper_table, paper_points)
@@ -50,8 +51,9 @@ __all__ = ["PARAMETERS", "TEXT_BOUNDS", "RELAXED_BOUNDS", "PRINTED_ROUNDING", "F
            "PROFILES_FILE", "FIT_SETTINGS", "CONVERGED_MARGIN", "CONVERGE_ROUNDS", "centres",
            "exact_views", "fitted_problems", "printed_fitted", "residuals", "fit", "profiles",
            "converge", "on_bounds", "predictions", "rig_overrides", "write_fit", "load_fit",
-           "load_convergence", "load_profiles", "pattern_table", "fit_summary",
-           "held_out_verdicts", "BASELINES", "what_was_checked", "main"]
+           "load_convergence", "load_profiles", "pattern_table", "fit_summary", "fit_summary_table",
+           "held_out_verdicts", "BASELINES", "HELD_OUT_GROUPS", "VALUE_GROUPS", "SPURIOUS_SHARE",
+           "RANDOM_DRAWS", "held_out_hits", "random_patterns", "what_was_checked", "main"]
 
 #: The rig's parameters, in order (the direction of travel along the arc is fitted both ways).
 PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "tilt_deg",
@@ -586,27 +588,71 @@ def pattern_table(best) -> pd.DataFrame:
 
 def fit_summary(best, predicted=None) -> dict:
     """What the fit reaches, in numbers: the fitted entries' residuals beside the printed
-    rounding, and the pattern's size with the image scale at which U(-1, 1) could have drawn it
-    (what the fit predicts for the entries it never saw: :func:`held_out_verdicts`).
+    rounding (``rms_over_rounding``, to two digits), the pattern's size with the image scale
+    at which U(-1, 1) could have drawn it, the bounds of the text the rig sits on
+    (:func:`on_bounds`), how far its points reach in the 512 px image and whether the rig keeps
+    the text's constraints (every bound, and the points inside the image).  What the fit
+    predicts for the entries it never saw: :func:`held_out_verdicts`.
 
     Examples
     --------
     >>> s = fit_summary(load_fit().iloc[0])
     >>> sorted(s)[:3]
     ['fill_for_unit_uniform', 'fitted_entries', 'held_out_entries']
+    >>> s["on_bounds"]
+    'radius_cm on its lower bound, 50 cm; step_a_deg, step_b_deg, step_c_deg on their upper bound, 13 degrees'
+    >>> s["largest_pixel_px"], s["image_px"], s["inside_the_text_constraints"]
+    (534.6, 512, False)
     """
     predicted = predictions(best) if predicted is None else predicted
     fitted = predicted[predicted["fitted"]].drop_duplicates(["table", "row", "invariant"])
     fitted = fitted[~((fitted["table"] == "I") & fitted["row"].isin(["1,2,3", "4,5,6"]))]
     held = predicted[~predicted["fitted"]]
     largest = float(np.max(np.abs(np.asarray(best["pattern"], float))))
+    rms = float(np.sqrt(np.mean(fitted["difference"] ** 2)))
+    views = exact_views(_x(best)[:10], int(best["direction"]))
+    reach = float(np.nanmax(np.abs(views - _IMAGE_PX / 2))) + _IMAGE_PX / 2
     return {"parameters": len(PARAMETERS) + _PATTERN, "fitted_entries": int(len(fitted)),
-            "rms_residual": float(np.sqrt(np.mean(fitted["difference"] ** 2))),
+            "rms_residual": rms,
             "largest_residual": float(np.max(np.abs(fitted["difference"]))),
             "printed_rounding": PRINTED_ROUNDING,
+            "rms_over_rounding": int(significant(rms / PRINTED_ROUNDING)),
             "largest_pattern_px": largest, "fill_for_unit_uniform": min(1.0, 1.0 / largest),
             "held_out_entries": int(len(held)),
-            "held_out_median_abs_difference": float(np.nanmedian(np.abs(held["difference"])))}
+            "held_out_median_abs_difference": float(np.nanmedian(np.abs(held["difference"]))),
+            "on_bounds": _bounds_words(on_bounds(best)),
+            "largest_pixel_px": float(significant(reach, 4)), "image_px": _IMAGE_PX,
+            "inside_the_text_constraints": bool(np.all(np.isfinite(views))
+                                                and _overflow(views).max() == 0)}
+
+
+def _bounds_words(bounds):
+    """``on_bounds``'s answer in words, parameters grouped by bound."""
+    groups = {}
+    for name, side in bounds.items():
+        i = PARAMETERS.index(name)
+        value = (_LOW if side == "low" else _HIGH)[i]
+        unit = "cm" if name.endswith("_cm") else "degrees"
+        groups.setdefault((side, f"{value:g} {unit}"), []).append(name)
+    return "; ".join(f"{', '.join(names)} on {'its' if len(names) == 1 else 'their'} "
+                     f"{'lower' if side == 'low' else 'upper'} bound, {value}"
+                     for (side, value), names in groups.items()) or "none"
+
+
+def fit_summary_table(best, predicted=None) -> pd.Series:
+    """:func:`fit_summary` as the digits it determines: a value to two significant digits, the
+    largest pixel coordinate to four, counts, words and flags as they are.
+
+    Examples
+    --------
+    >>> table = fit_summary_table(load_fit().iloc[0])
+    >>> table[["rms_residual", "rms_over_rounding", "largest_pixel_px"]].tolist()
+    ['0.00045', '890', '534.6']
+    """
+    summary = fit_summary(best, predicted)
+    return pd.Series({k: (f"{v:.4g}" if k == "largest_pixel_px" else f"{v:.2g}"
+                          if isinstance(v, float) else str(v)) for k, v in summary.items()},
+                     name="value")
 
 
 def _records(table):
@@ -749,79 +795,6 @@ def what_was_checked(best) -> dict:
                                                       / np.sqrt(np.mean(deviations ** 2)))}
 
 
-def held_out_verdicts(predicted: pd.DataFrame, summary: dict) -> pd.DataFrame:
-    """What the fit predicts for what it never saw, group by group, each with its rule and a
-    baseline that needs no fit, judged by the same rule.
-
-    A predicted value agrees when it lies within the fit's own accuracy on the fitted entries
-    (its largest residual) of the printed one.  A spurious root agrees when it lies within 10 %
-    of it, an asterisk or a root count when it is the same.  The baselines (:data:`BASELINES`):
-    for Table II's true roots, Table I's printed row 4,5,6, a fitted triplet that shares two
-    views with each of them; for Table V, the better of the truth and Table IV's printed value
-    at the same level (both named when they tie); for the root counts, one real root (as Table I marks 4,5,6); for the
-    asterisks, no asterisk anywhere; for the spurious roots, no prediction.  ``fit beats
-    baseline`` is True when the fit agrees on more entries than the baseline.
-
-    Examples
-    --------
-    >>> best = load_fit().iloc[0]
-    >>> table = held_out_verdicts(predictions(best), fit_summary(best))
-    >>> table.columns.tolist()
-    ['held out', 'rule', 'agree', 'baseline', 'baseline agrees', 'fit beats baseline']
-    >>> table.set_index("held out")["fit beats baseline"].tolist()
-    [True, True, False, False, False, False]
-    """
-    tolerance = max(PRINTED_ROUNDING, summary["largest_residual"])
-    p = predicted
-    groups = []
-
-    def add(name, rule, agree, baseline, baseline_agree):
-        agree, baseline_agree = np.asarray(agree, bool), np.asarray(baseline_agree, bool)
-        groups.append({"held out": name, "rule": rule,
-                       "agree": f"{int(agree.sum())} of {int(agree.size)}",
-                       "baseline": baseline,
-                       "baseline agrees": f"{int(baseline_agree.sum())} of {int(agree.size)}",
-                       "fit beats baseline": bool(agree.sum() > baseline_agree.sum())})
-
-    one, noise = _printed()
-    five = p[p["table"] == "V"]
-    levels = five["row"].map(lambda r: NOISE_LEVELS.index(float(r[2:]))).to_numpy()
-    column = five["invariant"].map({"alpha": 0, "beta": 1, "gamma": 2}).to_numpy()
-    candidates = {BASELINES["V"][0]: ground_truth()[column],
-                  BASELINES["V"][1]: noise["IV"][levels, column]}
-    hits = {name: np.abs(five["printed"].to_numpy() - value) <= tolerance
-            for name, value in candidates.items()}
-    most = max(int(h.sum()) for h in hits.values())
-    best_names = [n for n, h in hits.items() if int(h.sum()) == most]
-    add("Table V, every value", f"within {tolerance:.1e}",
-        np.abs(five["difference"]) <= tolerance, " or ".join(best_names), hits[best_names[0]])
-    two = p[p["table"] == "II"]
-    true_roots = two[(two["root"] == 1) & (two["row"] != "4,5,6")]
-    shared = one["4,5,6"][true_roots["invariant"].map({"alpha": 0, "beta": 1, "gamma": 2})]
-    add("Table II, the true roots (4,6,7 5,6,7 4,5,7)", f"within {tolerance:.1e}",
-        np.abs(true_roots["difference"]) <= tolerance, BASELINES["II"],
-        np.abs(true_roots["printed"].to_numpy() - shared) <= tolerance)
-    spurious = two[two["root"] > 1]
-    with np.errstate(invalid="ignore"):
-        relative = np.abs(spurious["difference"]) / np.abs(spurious["printed"])
-    add("Table II, the spurious roots", "within 10 %", np.nan_to_num(relative, nan=np.inf) <= 0.1,
-        BASELINES["spurious"], np.zeros(len(spurious), bool))
-    rows = two.drop_duplicates("row")
-    printed_counts = load_paper_table(2)["triplet"].value_counts()
-    add("Table II, the number of real roots", "the same",
-        [printed_counts[r] == c for r, c in zip(rows["row"], rows["predicted_count"])],
-        BASELINES["counts"], [printed_counts[r] == 1 for r in rows["row"]])
-    for tables, name in ((("I", "III", "IV"), "asterisks of Tables I, III, IV"),
-                         (("V",), "asterisks of Table V")):
-        marked = p[p["table"].isin(tables) & p["printed_unique"].notna()]
-        marked = marked[~((marked["table"] == "I") & (marked["row"] == "1,3,5"))]
-        marked = marked.drop_duplicates(["table", "row"])
-        printed = marked["printed_unique"].astype(bool)
-        add(name, "the same", printed == marked["predicted_unique"], BASELINES["asterisks"],
-            ~printed)
-    return pd.DataFrame.from_records(groups)
-
-
 #: The predictions that need no fit, beside each held-out group of :func:`held_out_verdicts`.
 BASELINES = {
     "V": ("the truth", "Table IV's printed value at the same level"),
@@ -830,3 +803,205 @@ BASELINES = {
     "counts": "one real root (as Table I marks 4,5,6)",
     "asterisks": "no asterisk",
 }
+#: The held-out groups of :func:`held_out_verdicts`, in order.
+HELD_OUT_GROUPS = ("Table V, every value", "Table II, the true roots (4,6,7 5,6,7 4,5,7)",
+                   "Table II, the spurious roots", "Table II, the number of real roots",
+                   "asterisks of Tables I, III, IV", "asterisks of Table V")
+#: The groups whose values are judged against a tolerance (the others by a relative or an
+#: exact rule that no tolerance moves).
+VALUE_GROUPS = HELD_OUT_GROUPS[:2]
+#: A spurious root agrees when every component lies within this share of the printed one.
+SPURIOUS_SHARE = 0.1
+#: Random patterns drawn for the no-fit baseline of :func:`held_out_verdicts`.
+RANDOM_DRAWS = 999
+
+
+def _printed_held_out():
+    """What the held-out groups compare with, as arrays: Table V (6, 3), Table II's true roots
+    (3, 3) and its spurious roots (4, 3) with their triplets, its root counts (4,), the printed
+    asterisks of Tables I, III, IV (18,) and V (6,), and the rows each group reads."""
+    truth = ground_truth()
+    one, noise = _printed()
+    two = load_paper_table(2)
+    names = ["alpha", "beta", "gamma"]
+    true, spurious, spurious_of, counts = [], [], [], []
+    for t in TABLE_II_TRIPLETS:
+        label = ",".join(map(str, t))
+        printed = two[two["triplet"] == label][names].astype(float).to_numpy()
+        printed = printed[np.argsort(np.linalg.norm(printed - truth, axis=1), kind="stable")]
+        counts.append(len(printed))
+        if t != (4, 5, 6):
+            true.append(printed[0])
+        spurious += list(printed[1:])
+        spurious_of += [t] * (len(printed) - 1)
+    marks_one = load_paper_table(1).iloc[:len(TABLE_I_TRIPLETS)]["unique_alpha"].astype(bool)
+    stars = [bool(m) for t, m in zip(TABLE_I_TRIPLETS, marks_one) if t != (1, 3, 5)]
+    stars += [bool(m) for n in (3, 4) for m in load_paper_table(n)["unique"]]
+    return {"V": noise["V"], "true": np.array(true), "spurious": np.array(spurious),
+            "spurious_of": spurious_of, "counts": np.array(counts),
+            "stars": np.array(stars), "stars_V": load_paper_table(5)["unique"].to_numpy(bool)}
+
+
+def held_out_hits(best, patterns=None, tolerance=None) -> dict:
+    """Which held-out entries the fitted rig of ``best`` predicts with each of ``patterns``
+    (N, 6, 2; default the fitted pattern, N = 1), by the rules of :func:`held_out_verdicts`:
+    group name (:data:`HELD_OUT_GROUPS`) -> hits (N, entries), and ``"errors"`` -> the value
+    groups' absolute errors (N, entries) with ``"relative"`` the spurious roots' (N, 12).
+    ``tolerance`` defaults to the fit's largest residual on the fitted values.
+
+    Examples
+    --------
+    >>> best = load_fit().iloc[0]
+    >>> hits = held_out_hits(best)
+    >>> [int(hits[g].sum()) for g in HELD_OUT_GROUPS]
+    [3, 9, 0, 2, 12, 6]
+    """
+    theta, fitted = _split(_x(best))
+    patterns = fitted[None] if patterns is None else np.asarray(patterns, float)
+    if patterns.ndim != 3 or patterns.shape[1:] != (6, 2):
+        raise ValueError(f"`patterns` must have shape (N, 6, 2), got {patterns.shape}")
+    if tolerance is None:
+        tolerance = max(PRINTED_ROUNDING, fit_summary(best)["largest_residual"])
+    views = exact_views(theta, int(best["direction"]))
+    rows = _fitted_list() + _held_out_list()
+    index = {(t, k): i for i, (_, _, t, k) in enumerate(rows)}
+    result = solve_three_views_batch(_problems(views, patterns, rows).reshape((-1, 3, 6, 2)))
+    n, truth = len(patterns), ground_truth()
+    closest = result.closest(truth).reshape(n, len(rows), 3)
+    roots = result.invariants.reshape(n, len(rows), 3, 3)
+    counts = result.counts.reshape(n, len(rows))
+    printed = _printed_held_out()
+    five = closest[:, [index[((7, 8, 9), k)] for k in NOISE_LEVELS]]
+    errors_v = np.abs(five - printed["V"]).reshape(n, -1)
+    true_rows = [index[(t, 1.5)] for t in TABLE_II_TRIPLETS if t != (4, 5, 6)]
+    errors_ii = np.abs(closest[:, true_rows] - printed["true"]).reshape(n, -1)
+    # a predicted spurious root: a real root other than the one closest to the truth, the
+    # nearest of them to the printed root
+    relative = []
+    for p, t in zip(printed["spurious"], printed["spurious_of"]):
+        candidates = roots[:, index[(t, 1.5)]]                                # (N, 3, 3)
+        distance = np.linalg.norm(candidates - truth, axis=-1)
+        distance = np.where(np.isnan(distance), np.inf, distance)
+        own = np.argmin(distance, axis=1)
+        to_p = np.linalg.norm(candidates - p, axis=-1)
+        to_p = np.where(np.isnan(to_p) | (np.arange(3) == own[:, None]), np.inf, to_p)
+        pick = np.take_along_axis(candidates, np.argmin(to_p, axis=1)[:, None, None], 1)[:, 0]
+        pick = np.where(np.isfinite(np.min(to_p, axis=1))[:, None], pick, np.nan)
+        relative.append(np.abs(pick - p) / np.abs(p))
+    relative = np.nan_to_num(np.concatenate(relative, axis=1), nan=np.inf)
+    unique = counts == 1
+    stars = [index[(t, 1.5)] for t in TABLE_I_TRIPLETS if t != (1, 3, 5)]
+    stars += [index[(t, k)] for t in ((1, 2, 3), (4, 5, 6)) for k in NOISE_LEVELS]
+    return {HELD_OUT_GROUPS[0]: errors_v <= tolerance,
+            HELD_OUT_GROUPS[1]: errors_ii <= tolerance,
+            HELD_OUT_GROUPS[2]: relative <= SPURIOUS_SHARE,
+            HELD_OUT_GROUPS[3]: counts[:, [index[(t, 1.5)] for t in TABLE_II_TRIPLETS]]
+            == printed["counts"],
+            HELD_OUT_GROUPS[4]: unique[:, stars] == printed["stars"],
+            HELD_OUT_GROUPS[5]: unique[:, [index[((7, 8, 9), k)] for k in NOISE_LEVELS]]
+            == printed["stars_V"],
+            "errors": {HELD_OUT_GROUPS[0]: errors_v, HELD_OUT_GROUPS[1]: errors_ii},
+            "relative": relative}
+
+
+def random_patterns(best, draws=RANDOM_DRAWS, rng=0) -> np.ndarray:
+    """``draws`` patterns (draws, 6, 2) in random directions, each the size (Frobenius norm) of
+    the fitted pattern of ``best``: the baseline that keeps the fitted rig and fits no pattern.
+
+    Examples
+    --------
+    >>> best = load_fit().iloc[0]
+    >>> drawn = random_patterns(best, draws=3)
+    >>> drawn.shape, bool(np.allclose(np.linalg.norm(drawn, axis=(1, 2)),
+    ...                               np.linalg.norm(best["pattern"])))
+    ((3, 6, 2), True)
+    """
+    if int(draws) < 1:
+        raise ValueError(f"`draws` must be at least 1, got {draws}")
+    drawn = np.random.default_rng(rng).standard_normal((int(draws), 6, 2))
+    size = np.linalg.norm(np.asarray(best["pattern"], float))
+    return drawn * (size / np.linalg.norm(drawn, axis=(1, 2), keepdims=True))
+
+
+def _baseline_hits(tolerance):
+    """The printed or fixed baselines' hits (:data:`BASELINES`), group -> (names, hits)."""
+    truth = ground_truth()
+    one, noise = _printed()
+    printed = _printed_held_out()
+    v = {BASELINES["V"][0]: (np.abs(printed["V"] - truth) <= tolerance).ravel(),
+         BASELINES["V"][1]: (np.abs(printed["V"] - noise["IV"]) <= tolerance).ravel()}
+    most = max(int(h.sum()) for h in v.values())
+    names = [name for name, h in v.items() if int(h.sum()) == most]
+    return {HELD_OUT_GROUPS[0]: (" or ".join(names), v[names[0]]),
+            HELD_OUT_GROUPS[1]: (BASELINES["II"],
+                                 (np.abs(printed["true"] - one["4,5,6"]) <= tolerance).ravel()),
+            HELD_OUT_GROUPS[2]: (BASELINES["spurious"], np.zeros(3 * len(printed["spurious"]),
+                                                                 bool)),
+            HELD_OUT_GROUPS[3]: (BASELINES["counts"], printed["counts"] == 1),
+            HELD_OUT_GROUPS[4]: (BASELINES["asterisks"], ~printed["stars"]),
+            HELD_OUT_GROUPS[5]: (BASELINES["asterisks"], ~printed["stars_V"])}
+
+
+def _of(hits):
+    return f"{int(np.sum(hits))} of {int(np.size(hits))}"
+
+
+def held_out_verdicts(best, draws=RANDOM_DRAWS, rng=0) -> pd.DataFrame:
+    """What the fit ``best`` predicts for what it never saw, group by group, as hits and
+    misses, each beside two baselines that fit no pattern, judged by the same rule.
+
+    A value (Table V, Table II's true roots) is a hit when it lies within the fit's largest
+    residual on the fitted values of the printed one (``agree``, ``miss``), or within its rms
+    residual (the columns ``... at the rms``).  A spurious root is a hit when every component
+    lies within 10 % of the printed one, an asterisk or a root count when it is the same.
+    ``median error`` is the group's median absolute error, ``error / rms`` the same over the
+    fit's rms residual on the values it saw.
+
+    The baselines: first a printed or fixed prediction (:data:`BASELINES`): for Table II's true
+    roots Table I's printed row 4,5,6, a fitted triplet that shares two views with each; for
+    Table V the better of the truth and Table IV's printed value at the same level (both named
+    when they tie); one real root for the counts; no asterisk; no prediction of a spurious root.
+    Then ``draws`` random patterns of the fitted pattern's size on the fitted rig
+    (:func:`random_patterns`): ``random median`` hits, ``random as many`` the draws with at
+    least the fit's hits, and ``p random`` = (that + 1) / (draws + 1), the share of random
+    patterns doing as well as the fit.  ``fit beats baseline`` is True when the fit has more
+    hits than the printed or fixed baseline.
+
+    Examples
+    --------
+    >>> table = held_out_verdicts(load_fit().iloc[0], draws=19)
+    >>> table.columns.tolist()[:6]
+    ['held out', 'rule', 'agree', 'miss', 'baseline', 'baseline agrees']
+    >>> table.set_index("held out")["fit beats baseline"].tolist()
+    [True, True, False, False, False, False]
+    """
+    summary = fit_summary(best)
+    rms, largest = summary["rms_residual"], max(PRINTED_ROUNDING, summary["largest_residual"])
+    drawn = random_patterns(best, draws, rng)
+    fit, random = held_out_hits(best, tolerance=largest), held_out_hits(best, drawn, largest)
+    fit_rms, random_rms = held_out_hits(best, tolerance=rms), held_out_hits(best, drawn, rms)
+    base, base_rms = _baseline_hits(largest), _baseline_hits(rms)
+    records = []
+    for group in HELD_OUT_GROUPS:
+        hits, others = fit[group][0], random[group].sum(axis=1)
+        as_many = int(np.sum(others >= hits.sum()))
+        value = group in VALUE_GROUPS
+        rule = (f"within {largest:.1e}" if value else
+                f"within {100 * SPURIOUS_SHARE:.0f} %" if group == HELD_OUT_GROUPS[2] else "the same")
+        error = (float(np.median(fit["errors"][group])) if value else np.nan)
+        record = {"held out": group, "rule": rule, "agree": _of(hits), "miss": _of(~hits),
+                  "baseline": base[group][0], "baseline agrees": _of(base[group][1]),
+                  "random median": float(np.median(others)),
+                  "random as many": f"{as_many} of {len(drawn)}",
+                  "p random": (as_many + 1) / (len(drawn) + 1),
+                  "fit beats baseline": bool(hits.sum() > base[group][1].sum()),
+                  "median error": float(significant(error)) if value else np.nan,
+                  "error / rms": float(significant(error / rms)) if value else np.nan,
+                  "rule at the rms": f"within {rms:.1e}" if value else "",
+                  "agree at the rms": _of(fit_rms[group][0]) if value else "",
+                  "baseline agrees at the rms": _of(base_rms[group][1]) if value else "",
+                  "p random at the rms":
+                      (int(np.sum(random_rms[group].sum(axis=1) >= fit_rms[group][0].sum()))
+                       + 1) / (len(drawn) + 1) if value else np.nan}
+        records.append(record)
+    return pd.DataFrame.from_records(records)
