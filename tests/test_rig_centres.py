@@ -117,3 +117,19 @@ def test_the_committed_optima_are_optima_of_the_current_code(bounds):
     box = rc.BOUNDS if bounds == "text" else rc.RELAXED_BOUNDS
     _, cost = rc._solve(rc._theta(best), int(best["direction"]), max_nfev=40, bounds=box)
     assert cost >= best["cost"] * (1 - forensic.CONVERGED_MARGIN)
+
+
+def test_the_angles_seen_from_the_object_follow_the_elevation():
+    """A step s at elevation e subtends arccos(sin^2 e + cos^2 e cos s) at the object: the
+    committed rig's 13 degree azimuth steps at 78.9 degrees are 2.5 degrees apart, far from the
+    text's 10; on a horizontal circle the step is the angle itself."""
+    from sixpoint.study.simulated.fit import rig_centres as rc
+    best = rc.load_fit().iloc[0]
+    e, s = np.radians(best["elevation_deg"]), np.radians(rc.interval_steps(
+        np.array([best["step_a_deg"], best["step_b_deg"], best["step_c_deg"]])))
+    expected = np.degrees(np.arccos(np.sin(e) ** 2 + np.cos(e) ** 2 * np.cos(s)))
+    np.testing.assert_allclose(rc.seen_from_the_object(best), expected, atol=1e-9)
+    assert np.all(rc.seen_from_the_object(best) < 3.0)
+    flat = best.copy()
+    flat["elevation_deg"] = 0.0
+    np.testing.assert_allclose(rc.seen_from_the_object(flat), np.degrees(s), atol=1e-9)

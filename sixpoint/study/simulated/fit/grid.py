@@ -20,6 +20,7 @@ import pandas as pd
 
 from ....batch import solve_three_views_batch
 from ...paper_tables import UNIQUE, ground_truth, printed_spurious
+from ...report import significant
 from ..rig import object_in_view_radius, rig_views
 
 __all__ = ["fingerprints", "scan", "sensitivity"]
@@ -71,7 +72,8 @@ def scan(focal_px=(800.0, 1100.0, 1600.0, 2400.0), fill=(1.0, 0.75, 0.5),
     ten triplets whose uniqueness disagrees with the asterisks plus ``spurious_error`` (equal
     weights, both fractions); rigs with a point outside the image are dropped.  Noise-free
     fingerprints do not depend on the focal length at a given distance (scaling an image
-    keeps its projective invariants), so rigs that differ only in it tie.
+    keeps its projective invariants), so rigs that differ only in it tie; tied rigs are listed
+    by focal length.
 
     Examples
     --------
@@ -79,6 +81,10 @@ def scan(focal_px=(800.0, 1100.0, 1600.0, 2400.0), fill=(1.0, 0.75, 0.5),
     ...              first_azimuth_deg=(-40.0, -165.0), direction=(1,))
     >>> table["first_azimuth_deg"].tolist()                   # the better of the two first
     [-165.0, -40.0]
+    >>> tied = scan(focal_px=(1600.0, 800.0), fill=(1.0, 0.5), elevation_deg=(10.0,),
+    ...             first_azimuth_deg=(-165.0,), direction=(1,))
+    >>> tied.loc[tied["radius_cm"] == 156.2, "focal_px"].tolist()   # the same distance: a tie
+    [800.0, 1600.0]
     """
     grid = list(itertools.product(focal_px, fill, elevation_deg, first_azimuth_deg, direction))
     records, views = [], []
@@ -91,8 +97,11 @@ def scan(focal_px=(800.0, 1100.0, 1600.0, 2400.0), fill=(1.0, 0.75, 0.5),
     table = pd.concat([pd.DataFrame.from_records(records), fingerprints(np.stack(views))], axis=1)
     table = table[table["in_image"]].drop(columns="in_image")
     table["score"] = table["unique_mismatches"] / len(UNIQUE) + table["spurious_error"]
-    return table.sort_values(["score", "focal_px", "radius_cm"], kind="stable",
-                             ignore_index=True)
+    # rigs that tie in exact arithmetic differ in the last bits of their scores: ranked on the
+    # score's first nine digits, a tie is broken by the focal length, not by rounding
+    order = table.assign(rank=significant(table["score"].to_numpy(), 9))
+    order = order.sort_values(["rank", "focal_px", "radius_cm"], kind="stable")
+    return table.loc[order.index].reset_index(drop=True)
 
 
 def sensitivity(best: dict, azimuth_step=5.0, focal_factor=1.15, elevation_step=5.0):

@@ -47,7 +47,7 @@ from ...paper_tables import (DATA_DIR, SPURIOUS_TRIPLETS, UNIQUE, governed_entri
 __all__ = ["PARAMETERS", "BOUNDS", "MARGIN", "UNIQUENESS_WEIGHT", "centres",
            "residuals", "fit", "profiles", "describe", "rig_overrides", "spurious_table",
            "RELAXED_BOUNDS", "FIT_FILE", "PROFILES_FILE", "FIT_SETTINGS", "write_fit", "load_fit", "load_profiles",
-           "identifiability", "focal_range", "in_image_overflow", "IN_IMAGE_WEIGHT", "PROFILE_STEPS", "improved_profiles", "refine_committed", "main"]
+           "identifiability", "seen_from_the_object", "focal_range", "in_image_overflow", "IN_IMAGE_WEIGHT", "PROFILE_STEPS", "improved_profiles", "refine_committed", "main"]
 
 #: The fitted parameters, in order.
 PARAMETERS = ("target_x_cm", "target_y_cm", "target_z_cm", "radius_cm", "elevation_deg",
@@ -528,6 +528,25 @@ def identifiability(table: pd.DataFrame, best_cost: float, factor=1.1) -> pd.Dat
         rows.append({"parameter": name, "low": float(near["value"].min()),
                      "high": float(near["value"].max()), "grid points within": len(near)})
     return pd.DataFrame.from_records(rows)
+
+
+def seen_from_the_object(best) -> np.ndarray:
+    """The angles (8,) in degrees between successive camera centres of ``best`` (a row of
+    :func:`load_fit`) as seen from the arc's centre: the text's "spaced at 10 degree intervals
+    around the calibration object".  The fit's steps are azimuth steps; at an elevation e a
+    step s subtends arccos(sin^2 e + cos^2 e cos s).
+
+    Examples
+    --------
+    >>> row = dict(zip(PARAMETERS, [0.0, 0.0, 0.0, 100.0, 0.0, 0.0, 10.0, 10.0, 10.0]))
+    >>> np.round(seen_from_the_object(row | {"direction": 1}), 6).tolist()[:2]
+    [10.0, 10.0]
+    """
+    theta = np.array([best[p] for p in PARAMETERS], float)
+    seen = centres(theta, int(best["direction"])) - theta[:3]
+    seen /= np.linalg.norm(seen, axis=1, keepdims=True)
+    cosine = np.clip(np.sum(seen[1:] * seen[:-1], axis=1), -1.0, 1.0)
+    return np.degrees(np.arccos(cosine))
 
 
 def focal_range(best) -> dict:
