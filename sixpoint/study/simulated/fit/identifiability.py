@@ -204,7 +204,8 @@ def bound_moves(best, step=STEP) -> pd.DataFrame:
         change = float(np.max(np.abs(_one_sided(values, x, move, step * widths[i]))))
         rows.append({"move": f"{', '.join(group)} {'up' if side == 'low' else 'down'} from "
                              f"{bound:g}",
-                     "bound": f"{'lower' if side == 'low' else 'upper'}, {bound:g} {UNITS[i]}",
+                     "bound": f"{'lower' if side == 'low' else 'upper'}, {bound:g} "
+                              f"{UNITS[i] + 's' if UNITS[i] == 'degree' else UNITS[i]}",
                      "largest change per unit": float(significant(change)),
                      "unit": UNITS[i]})
     return pd.DataFrame.from_records(rows)
