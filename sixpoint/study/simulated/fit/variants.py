@@ -4,8 +4,6 @@ overridden by the grid scan or a committed fit, the fitted patterns beside their
 :mod:`sixpoint.study.simulated.rig` reads the file (``load_rigs``, ``load_pattern``).
 This module writes it from the fits beside it (:mod:`.grid`, :mod:`.rig_centres`,
 :mod:`.forensic`), so that the readers need none of them.
-The rig fitted with a shared and a per-view part comes from the mixed model's likelihood fit.
-That fit's code is in the commit history; only its best run stays, in ``data/rig/mixed_fit.json``.
 """
 
 from __future__ import annotations
@@ -13,30 +11,11 @@ from __future__ import annotations
 import json
 import pathlib
 
-import pandas as pd
-
-from ...paper_tables import DATA_DIR
 from ..rig import _FITTED_KEYS, VARIANTS_FILE, load_rig_parameters, object_in_view_radius
 from . import forensic, rig_centres
 from .grid import scan
 
-__all__ = ["MIXED_FILE", "load_mixed_best", "variant_parameters", "write_variants"]
-
-#: The mixed model's committed runs, best first (the model's code is in the commit history).
-MIXED_FILE = DATA_DIR / "rig" / "mixed_fit.json"
-
-
-def load_mixed_best(path=MIXED_FILE) -> pd.Series:
-    """The best run of the mixed model's likelihood fit: the rig (:data:`.forensic.PARAMETERS`),
-    ``pattern`` (12 numbers), ``direction`` and ``s``, the size of each view's own noise.
-
-    Examples
-    --------
-    >>> best = load_mixed_best()
-    >>> len(best["pattern"]), bool(best["s"] > 0)
-    (12, True)
-    """
-    return pd.Series(json.loads(pathlib.Path(path).read_text())["runs"][0])
+__all__ = ["variant_parameters", "write_variants"]
 
 
 def variant_parameters() -> dict:
@@ -45,18 +24,17 @@ def variant_parameters() -> dict:
     ``in_view`` is the guess moved back until a 50 cm object fits in the image.  ``scan_best``
     is the best rig of :func:`.grid.scan`.  ``centres_fit`` has the camera centres fitted to
     Table II and the asterisks (:mod:`.rig_centres`).  ``forensic_fit`` is the rig fitted with
-    one shared noise pattern to Tables I, III and IV (:mod:`.forensic`).  ``mixed_joint`` is the
-    rig fitted with a shared pattern and a per-view part (:func:`load_mixed_best`).  The two
-    fitted with a pattern carry it (``pattern_px``).
+    one shared noise pattern to Tables I, III and IV (:mod:`.forensic`), and carries the pattern
+    (``pattern_px``).
 
     Examples
     --------
     >>> sorted(variant_parameters())
-    ['centres_fit', 'forensic_fit', 'in_view', 'mixed_joint', 'scan_best']
+    ['centres_fit', 'forensic_fit', 'in_view', 'scan_best']
     """
     guess = load_rig_parameters()
     best = scan().iloc[0]
-    shared, joint = forensic.load_fit().iloc[0], load_mixed_best()
+    shared = forensic.load_fit().iloc[0]
     return {
         "in_view": {"description": "the first guess at the smallest distance at which a 50 cm "
                     "object fits in the 512 px image",
@@ -77,13 +55,6 @@ def variant_parameters() -> dict:
                          "tilted, its normal the cameras' up; a 50 cm object fills the image)",
                          **forensic.rig_overrides(shared),
                          **_fitted_pattern(shared, 0.0)},
-        "mixed_joint": {"description": "the rig fitted together with one noise pattern shared by "
-                        "the nine views and the size of an independent part per view, both "
-                        "scaled by k, by the mixed model's likelihood of Tables I, III and IV, "
-                        "within the text's bounds (the best run of data/rig/mixed_fit.json; the "
-                        "model's code is in the commit history; a 50 cm object fills the image)",
-                        **forensic.rig_overrides(joint),
-                        **_fitted_pattern(joint, float(joint["s"]))},
     }
 
 
