@@ -81,31 +81,40 @@ def test_degenerate_file(capsys, tmp_path):
 
 
 def test_reproduce_one_table(capsys, tmp_path):
+    """``--table III`` prints the table's tests and its layout, writes what it printed and the
+    plain reading's regenerated table, and says where each file went."""
+    import pandas as pd
     from sixpoint.study.commands import add_reproduce
     code = cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
                     extensions=[add_reproduce])
     out, _ = capsys.readouterr()
     lines = out.splitlines()
     assert code == 0 and lines[0].startswith("Table III: simulated views 1, 2, 3")
-    assert lines[-2:] == [f"wrote {tmp_path / 'table3_fit.csv'}",
-                          f"wrote {tmp_path / 'table3_fit.md'}"]
-    assert any(line.startswith("Files written under reading fit: the rig and one noise pattern")
-               for line in lines)
-    assert (tmp_path / "table3_fit.csv").is_file() and (tmp_path / "table3_fit.md").is_file()
+    assert f"Files written to {tmp_path}:" in lines
+    for name in ("table3.md", "table3.csv", "table3_tests.csv", "table3_ours.csv"):
+        assert any(line.startswith(f"  {tmp_path / name}  (") for line in lines), name
+    assert any(line.startswith("The regenerated Tables I-V are under reading plain: the text's "
+                               "plain reading") for line in lines)
+    assert "the study's answer" not in out
+    printed = out[:out.index("Files written to")].rstrip("\n")
+    written = (tmp_path / "table3.md").read_text()
+    assert printed in written                                 # it writes what it prints
+    table = pd.read_csv(tmp_path / "table3.csv")
+    assert len(table) == 36 and {"printed", "plain_low", "plain_high", "reads"} <= set(table)
+    tests = pd.read_csv(tmp_path / "table3_tests.csv")
+    assert tests["test"].tolist() == ["p_linearity_III_IV", "p_magnitude_III_V"]
 
 
-def test_reproduce_a_table_under_the_plain_reading(capsys, tmp_path):
-    """The fit's table sets each printed entry beside the fitted value; the plain reading
-    writes the one-draw table of notebook 03 and says which it used."""
+def test_reproduce_a_table_under_the_fit(capsys, tmp_path):
+    """The fit's table (notebook 11's appendix) sets each printed entry beside the fitted value;
+    it is written only when asked for, and says what it is."""
     import pandas as pd
     from sixpoint.study.commands import add_reproduce
-    code = cli.main(["reproduce", "--table", "III", "--reading", "plain", "--out", str(tmp_path),
+    code = cli.main(["reproduce", "--table", "III", "--reading", "fit", "--out", str(tmp_path),
                      "--quiet"], extensions=[add_reproduce])
     out, _ = capsys.readouterr()
-    assert code == 0 and "Files written under reading plain: independent" in out
-    assert (tmp_path / "table3_ours.csv").is_file() and not (tmp_path / "table3_fit.csv").exists()
-    cli.main(["reproduce", "--table", "III", "--out", str(tmp_path), "--quiet"],
-             extensions=[add_reproduce])
+    assert code == 0 and "under reading fit: notebook 11's appendix" in out
+    assert (tmp_path / "table3_fit.csv").is_file() and not (tmp_path / "table3_ours.csv").exists()
     fit = pd.read_csv(tmp_path / "table3_fit.csv")
     assert len(fit) == 18 and {"printed", "predicted", "difference"} <= set(fit.columns)
     assert fit.loc[0, "printed"] == 0.527054
@@ -156,11 +165,16 @@ def test_json_of_a_point_at_infinity_is_valid_json(capsys, tmp_path):
 
 
 def test_reproduce_shows_the_table(capsys, tmp_path):
+    """The default is the paper's layout; ``--long`` is the listing, one line per entry."""
     from sixpoint.study.commands import add_reproduce
     code = cli.main(["reproduce", "--table", "III", "--out", str(tmp_path)],
                     extensions=[add_reproduce])
-    out, _ = capsys.readouterr()
-    lines = out.splitlines()
+    lines = capsys.readouterr().out.splitlines()
+    header = next(line for line in lines if line.startswith("noise "))
+    assert code == 0 and header.split() == ["noise", "alpha", "d1", "beta", "d2", "gamma", "d3"]
+    assert not any(line.startswith("row ") for line in lines)
+    cli.main(["reproduce", "--table", "III", "--long", "--out", str(tmp_path), "--quiet"],
+             extensions=[add_reproduce])
+    lines = capsys.readouterr().out.splitlines()
     header = next(line for line in lines if line.startswith("row "))
-    assert code == 0 and "printed" in header and "verdict" in header
-    assert lines[-1] == f"wrote {tmp_path / 'table3_fit.md'}"      # the layout, not the file
+    assert "printed" in header and "verdict" in header

@@ -170,5 +170,5 @@ def test_without_the_crossed_search_it_says_what_to_run_and_still_writes(monkeyp
     said = capsys.readouterr()
     assert "noise_readings.csv is not there" in said.err
     assert "python -m sixpoint.study.simulated.protocol" in said.err
-    assert "Each printed entry beside" not in said.out
-    assert (tmp_path / "out" / "table3_fit.csv").stat().st_size > 0
+    assert "Each printed entry beside" not in said.out and "Table III as printed" not in said.out
+    assert (tmp_path / "out" / "table3_ours.csv").stat().st_size > 0

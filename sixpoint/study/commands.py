@@ -11,9 +11,13 @@ _PAPER = ("I", "II", "III", "IV", "V")
 
 
 def _reproduce(args) -> int:
-    from .reproduce import READINGS, TABLES, layout, reproduce
+    import textwrap
+
+    from .reproduce import (READINGS, TABLES, default_tables, layout, layout_records,
+                            reproduce, write_layout)
     names = list(TABLES) if args.table == "all" else [args.table]
-    entries = None
+    out = default_tables() if args.out is None else args.out
+    entries, written = None, []
     for name in names:
         if name in _PAPER and entries is None:
             from .simulated.entries import printed_entries
@@ -22,25 +26,58 @@ def _reproduce(args) -> int:
             except FileNotFoundError as missing:
                 print(_NO_SEARCH.format(missing=missing.filename), file=sys.stderr)
                 entries = False
-        lines = layout(name, entries) if entries is not False or name not in _PAPER else []
-        if lines:
-            print("\n".join(lines + _verdict(name)) + "\n")
-    if any(name in _PAPER for name in names):
-        import textwrap
-        print("\n".join(textwrap.wrap(f"Files written under reading {args.reading}: "
-                                       f"{READINGS[args.reading]}.", 104,
-                                       subsequent_indent="  ")))
-    written = reproduce(names, progress=not args.quiet, out=args.out, reading=args.reading)
-    shown = {name for name in names if name in (*_PAPER, "VI", "VII")}
-    for path in written:
-        print(f"wrote {path}")
-        if path.suffix == ".md" and not args.quiet and not shown:
-            lines = path.read_text().splitlines()
-            print("\n".join("  " + line for line in lines[:7])
-                  + (f"\n  ... ({len(lines) - 7} more rows)" if len(lines) > 7 else ""))
+        if name not in _SHOWN or (name in _PAPER and entries is False):
+            continue
+        tests = None
+        if name in _PAPER:
+            from .reproduce import own_tests
+            tests = own_tests(name)
+        lines = layout(name, entries if name in _PAPER else None, long=args.long,
+                       verdict=_verdict(name), tests=tests)
+        print("\n".join(lines) + "\n")
+        records = layout_records(name, entries if name in _PAPER else None)
+        written += write_layout(name, lines, records, out, tests)
+    shown = set(written)
+    written += [p for p in reproduce(names, progress=not args.quiet, out=out,
+                                     reading=args.reading) if p not in shown]
     if not written:
         print("wrote nothing", file=sys.stderr)
+        return 0
+    print(f"Files written to {out}" + (" (git ignores build/)" if out == default_tables()
+                                       else "") + ":")
+    for path in written:
+        what = ""
+        if path in shown:
+            what = ("the table's own tests" if path.stem.endswith("_tests") else
+                    "as printed above" if path.suffix == ".md" else
+                    "one row per printed entry" + (", with what it reads" if name_of(path)
+                                                   != "VII" else ", with the paper's errors"))
+        elif path.stem.endswith("_fit"):
+            what = "the shared fit's values, notebook 11's appendix"
+        elif path.stem.endswith("_ours"):
+            what = "regenerated under the plain reading, as the notebooks write it"
+        else:
+            what = "regenerated, as the notebooks write it"
+        print(f"  {path}" + (f"  ({what})" if what else ""))
+        if path.suffix == ".md" and path not in shown and not args.quiet and not \
+                any(n in _SHOWN for n in names):
+            lines = path.read_text().splitlines()
+            print("\n".join("    " + line for line in lines[:7])
+                  + (f"\n    ... ({len(lines) - 7} more rows)" if len(lines) > 7 else ""))
+    if any(name in _PAPER for name in names):
+        print("\n".join(textwrap.wrap(f"The regenerated Tables I-V are under reading "
+                                       f"{args.reading}: {READINGS[args.reading]}.", 104,
+                                       subsequent_indent="  ")))
     return 0
+
+
+_SHOWN = (*_PAPER, "VI", "VII")
+
+
+def name_of(path) -> str:
+    """The table a file written for ``--table`` holds (``table7.csv`` -> ``VII``)."""
+    number = int(path.stem.removeprefix("table").split("_")[0])
+    return ("I", "II", "III", "IV", "V", "VI", "VII")[number - 1]
 
 
 #: What ``reproduce`` says where the crossed search's files are not there (outside a checkout).
@@ -85,14 +122,14 @@ def table_help() -> str:
             f"Table {name}: {TITLES[name]}"
         lines += textwrap.wrap(text, 96,
                                initial_indent=f"  {name:<12}", subsequent_indent=" " * 14)
-    lines += ["", "Tables I-VII are printed in the paper's layout, each printed entry beside "
-                  "what the study",
-              "regenerates; the files go under figures/ (or --out)."]
+    lines += ["", "Tables I-VII are printed in the paper's layout, each printed row with what "
+                  "the study",
+              "regenerates beneath it; the files go to build/tables/ (or --out)."]
     return "\n".join(lines)
 
 
 def add_reproduce(commands) -> None:
-    """Add ``reproduce [--table NAME] [--reading fit|plain] [--out DIR] [--quiet]`` to the
+    """Add ``reproduce [--table NAME] [--long] [--reading plain|fit] [--out DIR] [--quiet]`` to the
     subparsers ``commands``.
 
     Examples
@@ -110,19 +147,23 @@ def add_reproduce(commands) -> None:
         "reproduce", help="print the paper's tables beside the regenerated ones, and write "
                           "them (default: figures/)",
         description="\n".join(textwrap.wrap(
-            "Print each of the paper's tables in its own layout: every printed entry beside the "
-            "plain reading's band, the band of the readings not ruled out, the shared fit's "
-            "value and a verdict. Then write the regenerated tables and figures.", 96)),
+            "Print each of the paper's tables in its own layout: the table's own tests at the "
+            "top, then each printed row with the plain reading's median and 95 % band beneath "
+            "it and what each entry reads, then the shared fit's differences (notebook 11's "
+            "appendix). Write what was printed, and the regenerated tables and figures.", 96)),
         epilog=table_help(), formatter_class=argparse.RawDescriptionHelpFormatter)
     reproduce.add_argument("--table", choices=["all", *TABLES], default="all",
                            help="one table (see below), or all")
-    reproduce.add_argument("--reading", choices=list(READINGS), default="fit",
-                           help="the files written for Tables I-V: under the study's fit "
-                                "(default: each printed entry beside the fitted rig and "
-                                "pattern's value) or the plain reading (independent noise on "
-                                "the rig set in advance)")
+    reproduce.add_argument("--reading", choices=list(READINGS), default="plain",
+                           help="the regenerated Tables I-V written beside the layout: under "
+                                "the text's plain reading (default: independent noise on the "
+                                "rig set in advance) or the shared fit's values (notebook 11's "
+                                "appendix)")
+    reproduce.add_argument("--long", action="store_true",
+                           help="the long form: one line per printed entry, with the band of "
+                                "the readings not ruled out and the shared fit's value")
     reproduce.add_argument("--out", type=pathlib.Path, default=None,
-                           help="directory for the tables and figures (default: figures/ of the "
-                                "checkout, else ./figures)")
+                           help="directory for the tables and figures (default: build/tables/ "
+                                "of the checkout, which git ignores, else ./build/tables)")
     reproduce.add_argument("--quiet", action="store_true", help="no progress output")
     reproduce.set_defaults(run=_reproduce)

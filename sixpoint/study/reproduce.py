@@ -1,20 +1,24 @@
 """Regenerate the tables and figures without Jupyter (``python -m sixpoint reproduce``).
 
 Each entry of :data:`TABLES` calls the same package functions as the notebooks, with the same
-parameters and seeds, and writes to the directory the caller names (default ``figures/`` in a
-checkout, see :func:`sixpoint.study.report.default_output`).
+parameters and seeds, and writes to the directory the caller names (default
+:func:`default_tables`, ``build/tables/``, which git ignores).
 
-Tables I-V come under one of two :data:`READINGS`: ``fit`` (the default), the study's answer --
-every printed entry beside the value of the rig and the shared noise pattern fitted together to
-Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`, notebook 11; Tables II and V
-and the asterisks are its predictions) -- written as ``tableN_fit``; and ``plain``, the text's
-plain reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the rig set
-in advance, ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it.
+Tables I-V come under one of two :data:`READINGS`: ``plain`` (the default), the text's plain
+reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the rig set in
+advance, ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it; and
+``fit``, the values of notebook 11's appendix -- the rig and one noise pattern fitted together
+to Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`; Tables II and V and the
+asterisks are its predictions) -- written as ``tableN_fit``.  The fit's own rig is ruled out as
+a reading; its values say how far one fitted pattern reaches, not what the paper did.
 
 :func:`layout` gives what ``python -m sixpoint reproduce --table NAME`` prints for each of the
-paper's Tables I-VII: the table in its own layout, every printed entry beside the plain
-reading's band, the band of the readings not ruled out and the shared fit's value
-(:mod:`sixpoint.study.simulated.entries`), with a verdict.
+paper's Tables I-VII: the table's own tests at the top, then the table in the paper's layout
+with the plain reading's median and band beneath each printed row
+(:mod:`sixpoint.study.simulated.side_by_side`), then the shared fit's differences as the
+appendix's;
+:func:`table_layout` is the long form, one line per printed entry (``--long``).
+:func:`write_layout` writes what was printed.
 """
 
 from __future__ import annotations
@@ -22,15 +26,37 @@ from __future__ import annotations
 import pathlib
 import sys
 
-__all__ = ["TABLES", "READINGS", "reproduce", "TITLES", "TABLE_SIX_VERDICTS", "reading_words",
-           "table_layout", "table_six_layout", "table_seven_layout", "layout"]
+__all__ = ["TABLES", "READINGS", "reproduce", "default_tables", "TITLES", "TABLE_SIX_VERDICTS",
+           "reading_words", "table_layout", "paper_layout", "table_six_layout",
+           "table_seven_layout", "layout", "layout_records", "write_layout", "BAND_DRAWS",
+           "own_tests", "table_six_records", "table_six_paper_layout"]
+
+#: Realisations behind each entry's band
+#: (:func:`~sixpoint.study.simulated.entries.printed_entries`).
+BAND_DRAWS = 1000
+
+
+def default_tables():
+    """Where ``reproduce`` writes when the caller names no directory: ``build/tables/`` of the
+    checkout this package runs from (git ignores ``build/``), else of the working directory.
+
+    Examples
+    --------
+    >>> default_tables().parts[-2:]
+    ('build', 'tables')
+    """
+    checkout = pathlib.Path(__file__).resolve().parents[2]
+    if (checkout / "pyproject.toml").is_file() and (checkout / "notebooks").is_dir():
+        return checkout / "build" / "tables"
+    return pathlib.Path.cwd() / "build" / "tables"
 
 #: The readings Tables I-V can be regenerated under, and what each is.
 READINGS = {
-    "fit": "the rig and one noise pattern shared by the nine views, scaled by k, fitted together "
-           "to Tables I, III and IV (notebook 11); each printed entry beside the fit's value",
-    "plain": "independent U(-k, k) on every coordinate, one draw scaled by k, on the rig set in "
-             "advance (notebooks 02, 03)",
+    "plain": "the text's plain reading: independent U(-k, k) on every coordinate, one draw "
+             "scaled by k, on the rig set in advance (notebooks 02, 03)",
+    "fit": "notebook 11's appendix: the rig and one noise pattern shared by the nine views, "
+           "scaled by k, fitted together to Tables I, III and IV (its rig is ruled out as a "
+           "reading); each printed entry beside the fit's value",
 }
 
 
@@ -122,9 +148,9 @@ TABLES = {
 FIT_TABLES = {name: _fit_table(name) for name in _NUMBER}
 
 
-def reproduce(names, progress: bool = True, out=None, reading: str = "fit") -> list:
+def reproduce(names, progress: bool = True, out=None, reading: str = "plain") -> list:
     """Regenerate the named tables (keys of :data:`TABLES`) under ``out`` (default
-    :func:`~sixpoint.study.report.default_output`), Tables I-V under ``reading`` (a key of
+    :func:`default_tables`), Tables I-V under ``reading`` (a key of
     :data:`READINGS`), with tqdm progress bars on stderr; returns the paths written.
 
     Raises
@@ -137,17 +163,15 @@ def reproduce(names, progress: bool = True, out=None, reading: str = "fit") -> l
     >>> import pathlib, tempfile
     >>> out = pathlib.Path(tempfile.mkdtemp())
     >>> [p.name for p in reproduce(["III"], progress=False, out=out)]
-    ['table3_fit.csv', 'table3_fit.md']
-    >>> [p.name for p in reproduce(["III"], progress=False, out=out, reading="plain")]
     ['table3_ours.csv', 'table3_ours.md']
+    >>> [p.name for p in reproduce(["III"], progress=False, out=out, reading="fit")]
+    ['table3_fit.csv', 'table3_fit.md']
     """
     if reading not in READINGS:
         raise ValueError(f"`reading` must be one of {list(READINGS)}, got {reading!r}")
     from tqdm import tqdm
 
-    from .report import default_output
-
-    out = pathlib.Path(default_output() if out is None else out)
+    out = pathlib.Path(default_tables() if out is None else out)
     out.mkdir(parents=True, exist_ok=True)
     before = {p: p.stat().st_mtime_ns for p in out.iterdir()}
     bar = lambda iterable, label: tqdm(iterable, desc=label, disable=not progress,
@@ -380,15 +404,17 @@ def table_seven_layout() -> list:
     import numpy as np
 
     from .. import vgg
-    from .paper_tables import load_paper_table
     from .real import real_data
-    paper = load_paper_table(7)
+    import pandas as pd
+
+    from .paper_tables import PAPER_DIR
+    paper = pd.read_csv(PAPER_DIR / "table7.csv", comment="#", dtype=str)     # as printed
     errors = real_data.table_seven_errors()
     rows = []
     for (_, p), (_, e) in zip(paper.iterrows(), errors.iterrows()):
-        known = ", ".join(f"{p[f'known_{n}']:.6g}" for n in ("alpha", "beta", "gamma"))
-        computed = ", ".join(f"{p[f'computed_{n}']:.6g}" for n in ("alpha", "beta", "gamma"))
-        rows.append([p["set"], known, computed + (" *" if p["computed_unique"] else ""),
+        known = ", ".join(p[f"known_{n}"] for n in ("alpha", "beta", "gamma"))
+        computed = ", ".join(p[f"computed_{n}"] for n in ("alpha", "beta", "gamma"))
+        rows.append([p["set"], known, computed + (" *" if p["computed_unique"] == "True" else ""),
                      f"{e['rel_error']:.3f}", f"{e['angle_deg']:.2f}"])
     lines = [*_wrap(f"Table VII: {TITLES['VII']}.", ""), "",
              "The paper's sets (* one real solution):"]
@@ -419,19 +445,320 @@ def table_seven_layout() -> list:
     return lines
 
 
-def layout(name, entries=None, members=None) -> list:
-    """The lines ``reproduce --table NAME`` prints for one of the paper's tables (I-VII);
-    empty for the other entries of :data:`TABLES`.
+def _readings_lines(members, tests_draws, rerun_draws) -> list:
+    """Which readings stand behind the bands and the tests, and how many realisations each."""
+    from .labels import PLAIN_READING
+    words = reading_words(members)
+    lines = ["Readings used:",
+             *_wrap(f"The plain reading: {PLAIN_READING}. Its band for each printed entry: the "
+                    f"central 95 % of {BAND_DRAWS} realisations; its tests: {tests_draws} "
+                    "realisations of the crossed search"
+                    + (f" ({rerun_draws} in its rerun)." if rerun_draws else
+                       " (the plain reading is not in the 300-realisation rerun).")),
+             *_wrap(words[1][:-1] + f"; their bands: {BAND_DRAWS} realisations each "
+                    "(--long shows them).")]
+    return lines
+
+
+def paper_layout(name, entries=None, members=None, tests=None, verdict=()) -> list:
+    """Table ``name`` (I-V) as ``reproduce --table NAME`` prints it: the table's own tests at
+    the top (:func:`~sixpoint.study.simulated.side_by_side.own_tests_lines`) with ``verdict``
+    (lines), then the table in the paper's layout, each printed row with the plain reading's
+    median, band and what each entry reads beneath it
+    (:func:`~sixpoint.study.simulated.side_by_side.paper_grid`), the
+    rule for each word, the paper's errata where it prints them, and last the shared fit's
+    differences as notebook 11's appendix.
+
+    ``entries``: :func:`sixpoint.study.simulated.entries.printed_entries` (computed if omitted,
+    with ``members``); ``tests``: :func:`own_tests` of the table
+    (computed if omitted).
+
+    Raises
+    ------
+    ValueError
+        ``name`` is not one of Tables I-V.
+
+    Examples
+    --------
+    >>> paper_layout("VI")
+    Traceback (most recent call last):
+    ...
+    ValueError: `name` must be one of ['I', 'II', 'III', 'IV', 'V'], got 'VI'
+    """
+    if name not in _NUMBER:
+        raise ValueError(f"`name` must be one of {list(_NUMBER)}, got {name!r}")
+    from .simulated import side_by_side as sb
+    from .simulated import entries as en
+    members = en.set_members() if members is None else tuple(members)
+    entries = en.printed_entries(members=members) if entries is None else entries
+    tests = own_tests(name) if tests is None else tests
+    records = sb.entry_records(name, entries)
+    rerun = tests["draws_rerun"].dropna()
+    lines = _wrap(f"Table {name}: {TITLES[name]}.", "")
+    lines += _readings_lines(members, int(tests["draws"].iloc[0]),
+                             int(rerun.iloc[0]) if len(rerun) else None)
+    lines += ["", "The table's own tests: each statistic on the printed numbers and under the "
+                  "plain reading:"]
+    lines += ["  " + line for line in sb.own_tests_lines(tests)]
+    lines += _wrap("printed: the statistic on the printed numbers; median and 95 % band: the "
+                   f"same statistic over the plain reading's {int(tests['draws'].iloc[0])} "
+                   "realisations; p: two-sided Monte Carlo, (r + 1) / (n + 1) per tail (a "
+                   "pattern's log-likelihood: one tail); lowest p: the smallest p that many "
+                   "realisations allow.")
+    for w, statistic in zip(tests["words"], tests["statistic"]):
+        lines += _wrap(f"{w}: {statistic}.")
+    failed = tests[tests["fails"]]
+    lines += _wrap("The plain reading fails the table where one of these tests gives p < 0.05"
+                   + (": here " + " and ".join(failed["words"]) + "; these decide the verdict."
+                      if len(failed) else "; here none does."), "")
+    lines += list(verdict)
+    columns = ("alpha", "beta", "gamma") if name == "II" else sb.COLUMNS
+    label = "triplet" if name == "II" else ("noise" if name in ("III", "IV", "V") else "row")
+    lines += [""] + _wrap(f"Table {name} as printed; beneath each row the plain reading's median "
+                          f"and central 95 % band ({BAND_DRAWS} realisations), and what each "
+                          "entry reads:", "")
+    lines += sb.paper_grid(records, columns=columns, label=label)
+    notes = ["'inside', 'OUTSIDE': the printed value against the plain reading's band. "
+             + sb.READS_RULE]
+    if name == "I":
+        notes.append("* the paper prints an asterisk (one real solution). The paper's ground "
+                     "truth: " + ", ".join(_truth()) + ".")
+    elif name == "II":
+        partial = records[records["plain_found"] < 1].groupby("row")["plain_found"].first()
+        notes.append("Each triplet's roots in the printed order, the true one marked. A "
+                     "spurious root needs three real roots: its band is over the realisations "
+                     "that have them (" + ", ".join(f"{share:.0%} for {row}"
+                                                   for row, share in partial.items()) + ").")
+    else:
+        notes.append("* the paper prints an asterisk (one real solution). d: each value minus "
+                     "the ground truth " + ", ".join(_truth()) + ".")
+    for _, r in records[records["erratum"].notna()].iterrows():
+        notes.append(f"! Erratum: at {r['row']} the paper prints {r['column']} = "
+                     f"{r['printed'][:-1]}; "
+                     f"its own printed values give {r['erratum']:+.2g} (the sign is wrong; "
+                     "paper_tables.printed_difference_check).")
+    for note in notes:
+        lines += _wrap(note, "")
+    lines += ["", *_wrap(sb.FIT_NOTE, "")]
+    lines += sb.fit_grid(records, columns=columns, label=label)
+    return lines
+
+
+def _truth():
+    """The ground truth as Table I prints it (text)."""
+    import pandas as pd
+
+    from .paper_tables import PAPER_DIR
+    row = pd.read_csv(PAPER_DIR / "table1.csv", comment="#", dtype=str).set_index("row").loc[
+        "ground truth"]
+    return [row[n] for n in ("alpha", "beta", "gamma")]
+
+
+def table_six_paper_layout(draws=BAND_DRAWS, rng=0, verdict=()) -> list:
+    """Table VI in the paper's layout: each printed row (triplet, camera distance and alpha,
+    d1, beta, d2, gamma, d3; the mean, sigma and sigma/mean of the first 11 rows) with the plain
+    reading's median, band and what each entry reads beneath it
+    (:func:`table_six_records`).
+
+    Examples
+    --------
+    >>> lines = table_six_paper_layout(draws=40)
+    >>> lines[0].startswith("Table VI:"), any(line.startswith("sigma/mean") for line in lines)
+    (True, True)
+    """
+    from .simulated import side_by_side as sb
+    from .paper_tables import PAPER_DIR
+    records = table_six_records_with_distance(draws, rng)
+    printed = pd_read(PAPER_DIR / "table6.csv")
+    truth = printed.loc["ground truth", ["alpha", "beta", "gamma"]].tolist()
+    lines = [*_wrap(f"Table VI: {TITLES['VI']}.", ""), "Readings used:",
+             *_wrap(f"The plain reading: {TABLE_SIX_READING}; the band of each printed entry: "
+                    f"the central 95 % of {draws} realisations."),
+             *_wrap("d is each value minus the mean of the first 11 rows, and the mean and "
+                    "sigma are of those rows, as the printed ones are (the text does not say "
+                    "the last two rows were left out)."), *verdict, "",
+             *_wrap("Table VI as printed; beneath each row the plain reading's median and "
+                    "central 95 % band, and what each entry reads:", "")]
+    lines += sb.paper_grid(records, columns=("dist", *sb.COLUMNS), label="triplet")
+    lines += _wrap("dist: the printed camera distance. * the paper prints an asterisk (one real "
+                   f"solution). Ground truth, as printed: {', '.join(truth)}. "
+                   "'inside', 'OUTSIDE': the printed value against the band. " + sb.READS_RULE,
+                   "")
+    return lines
+
+
+def pd_read(path):
+    import pandas as pd
+    return pd.read_csv(path, comment="#", dtype=str).set_index("triplet")
+
+
+def table_six_records_with_distance(draws=BAND_DRAWS, rng=0):
+    """:func:`table_six_records` with each triplet's printed camera distance as a column
+    ``dist`` (printed only)."""
+    import pandas as pd
+
+    from .paper_tables import PAPER_DIR
+    records = table_six_records(draws, rng)
+    printed = pd_read(PAPER_DIR / "table6.csv")
+    extra = [{"table": "VI", "row": t, "root": "", "column": "dist",
+              "printed": printed.loc[t, "camera_distance"], "value": float(
+                  printed.loc[t, "camera_distance"]), "plain_median": None,
+              "plain_low": None, "plain_high": None, "reads": ""}
+             for t in dict.fromkeys(records["row"]) if t in printed.index
+             and t not in ("mean", "sigma", "sigma/mean")]
+    out = pd.concat([pd.DataFrame.from_records(extra), records], ignore_index=True)
+    order = {row: i for i, row in enumerate(dict.fromkeys(records["row"]))}
+    out["_order"] = out["row"].map(order)
+    out = out.sort_values("_order", kind="stable").drop(columns="_order")
+    return out.reset_index(drop=True)
+
+
+def table_six_records(draws=BAND_DRAWS, rng=0):
+    """Every printed entry of Table VI (13 triplets' alpha, d1, beta, d2, gamma, d3; the mean,
+    sigma and sigma/mean of the first 11 rows, as printed) beside its 95 % band under Table VI's
+    plain reading (independent U(-1, 1) px on a simulated sequence built to the paper's
+    numbers, the object filling a quarter of the image's area), with what it reads
+    (:data:`~sixpoint.study.simulated.side_by_side.READS`); the columns of
+    :func:`~sixpoint.study.simulated.side_by_side.entry_records` that apply.
+
+    Examples
+    --------
+    >>> six = table_six_records(draws=40)
+    >>> from sixpoint.study.simulated.side_by_side import READS
+    >>> len(six), set(six["reads"]) <= set(READS)
+    (87, True)
+    """
+    import pandas as pd
+
+    from .paper_tables import PAPER_DIR
+    from .real import table_six
+    from .simulated.entries import _half_unit, band
+    from .simulated.protocol import Reading
+    from .simulated.side_by_side import reads, reference_deviation
+    closest = table_six.simulate(Reading(), "quarter of the area", draws=draws,
+                                 rng=rng)["closest"]                       # (draws, 13, 3)
+    printed = pd.read_csv(PAPER_DIR / "table6.csv", comment="#", dtype=str).set_index("triplet")
+    first = closest[:, :11]
+    mean = first.mean(axis=1)
+    sigma = first.std(axis=1, ddof=1)
+    values = {"d": closest - mean[:, None], "mean": mean, "sigma": sigma,
+              "sigma/mean": sigma / mean}
+    names = ("alpha", "beta", "gamma")
+    truth = dict(zip(names, table_six.PAPER_TRUTH))
+    records = []
+
+    def add(row, column, text, sample, mark=False):
+        median, low, high, _ = band(sample)
+        value, half = float(text), _half_unit(text)
+        reference = reference_deviation(column, row, value, truth, half)
+        records.append({"table": "VI", "row": row, "root": "", "column": column,
+                        "printed": text + ("*" if mark else ""), "value": value,
+                        "plain_median": median, "plain_low": low, "plain_high": high,
+                        "reads": reads(value, low, high, reference)})
+
+    for i, t in enumerate(table_six.TRIPLETS):
+        label = ",".join(map(str, t))
+        row = printed.loc[label]
+        for j, name in enumerate(names):
+            add(label, name, row[name], closest[:, i, j], row[f"unique_{name}"] == "True")
+            add(label, f"d{j + 1}", row[f"d{j + 1}"], values["d"][:, i, j])
+    for summary in ("mean", "sigma", "sigma/mean"):
+        for j, name in enumerate(names):
+            add(summary, name, printed.loc[summary, name], values[summary][:, j])
+    return pd.DataFrame.from_records(records)
+
+
+def own_tests(name):
+    """Table ``name``'s own tests (I-V, :data:`sixpoint.study.summary.TABLE_TESTS`) under the
+    plain reading (:data:`sixpoint.study.summary.PLAIN_ROW`), from the crossed search's files
+    (:func:`sixpoint.study.simulated.table_tests.table_tests`).
+
+    Examples
+    --------
+    >>> tests = own_tests("I")
+    >>> tests["test"].tolist(), bool((tests["p"] == tests["recomputed"].round(4)).all())
+    (['p_spread_I', 'p_offset_I'], True)
+    """
+    from .simulated.table_tests import table_tests
+    from .summary import PLAIN_ROW, TABLE_TESTS
+    return table_tests(TABLE_TESTS[name], PLAIN_ROW)
+
+
+def layout_records(name, entries=None, members=None):
+    """What ``reproduce --table NAME`` writes as CSV: one record per printed entry of Tables
+    I-V (:func:`~sixpoint.study.simulated.side_by_side.entry_records`) or VI, and Table VII's
+    printed sets
+    with the paper's own errors.
+
+    Examples
+    --------
+    >>> layout_records("VII")[["set", "rel_error"]].shape
+    (7, 2)
+    """
+    from .simulated import side_by_side as sb
+    if name in _NUMBER:
+        from .simulated import entries as en
+        members = en.set_members() if members is None else tuple(members)
+        entries = en.printed_entries(members=members) if entries is None else entries
+        return sb.entry_records(name, entries)
+    if name == "VI":
+        return table_six_records_with_distance()
+    if name == "VII":
+        from .paper_tables import load_paper_table
+        from .real import real_data
+        errors = real_data.table_seven_errors()
+        return load_paper_table(7).assign(rel_error=errors["rel_error"].round(6).to_numpy(),
+                                          angle_deg=errors["angle_deg"].round(4).to_numpy())
+    raise ValueError(f"`name` must be one of Tables I-VII, got {name!r}")
+
+
+def write_layout(name, lines, records, out, tests=None) -> list:
+    """Write what ``reproduce --table NAME`` printed: ``tableN.md`` (the printed lines),
+    ``tableN.csv`` (``records``, one row per printed entry with what it reads) and, for Tables
+    I-V, ``tableN_tests.csv`` (the table's own tests) under ``out``; returns the paths.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, pandas as pd
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> [p.name for p in write_layout("VII", ["Table VII: ..."], pd.DataFrame({"a": [1]}), out)]
+    ['table7.md', 'table7.csv']
+    """
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    number = {"VI": 6, "VII": 7, **_NUMBER}[name]
+    paths = [out / f"table{number}.md", out / f"table{number}.csv"]
+    paths[0].write_text(f"# Table {name} beside what the study regenerates\n\n"
+                        "Written by `python -m sixpoint reproduce --table " + name + "`.\n\n"
+                        "```text\n" + "\n".join(lines) + "\n```\n")
+    records.to_csv(paths[1], index=False)
+    if tests is not None:
+        paths.append(out / f"table{number}_tests.csv")
+        tests.to_csv(paths[2], index=False)
+    return paths
+
+
+def layout(name, entries=None, members=None, long=False, verdict=(), tests=None) -> list:
+    """The lines ``reproduce --table NAME`` prints for one of the paper's tables (I-VII): the
+    paper's layout (:func:`paper_layout`, :func:`table_six_paper_layout`,
+    :func:`table_seven_layout`), or with ``long`` the long form, one line per printed entry
+    (:func:`table_layout`, :func:`table_six_layout`); ``verdict`` (lines) goes under the
+    tests, or at the end of the long form.  Empty for the other entries of :data:`TABLES`.
 
     Examples
     --------
     >>> layout("monte-carlo")
     []
     """
+    verdict = list(verdict)
+    if long:
+        lines = {"VI": table_six_layout, "VII": table_seven_layout}.get(
+            name, lambda: table_layout(name, entries, members) if name in _NUMBER else [])()
+        return lines + verdict if lines else []
     if name in _NUMBER:
-        return table_layout(name, entries, members)
+        return paper_layout(name, entries, members, tests=tests, verdict=verdict)
     if name == "VI":
-        return table_six_layout()
+        return table_six_paper_layout(verdict=verdict)
     if name == "VII":
-        return table_seven_layout()
+        return table_seven_layout() + ([""] + verdict if verdict else [])
     return []
