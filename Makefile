@@ -23,7 +23,7 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 LONGEST_FIRST := notebooks/10_readings_not_ruled_out.ipynb notebooks/07_beyond_the_paper.ipynb \
                  notebooks/05_real_images.ipynb notebooks/08_noise_readings.ipynb
 
-.PHONY: setup reproduce protocol-search test test-notebooks stress benchmark lock clean execute/%
+.PHONY: setup reproduce protocol-search lab test test-notebooks stress benchmark lock clean execute/%
 
 setup: $(STAMP)
 
@@ -54,6 +54,11 @@ reproduce: $(STAMP)
 
 protocol-search: $(STAMP)
 	$(PY) -m sixpoint.study.simulated.protocol
+
+# JupyterLab on the report, from the environment `make reproduce` made (LAB_ARGS adds options,
+# e.g. LAB_ARGS="--no-browser --ServerApp.port=8888"; the browser test sets a port and a token).
+lab: $(STAMP)
+	$(VENV)/bin/jupyter lab notebooks/00_report.ipynb $(LAB_ARGS)
 
 # The report (notebook 00) reads what every other notebook writes under figures/: it runs last.
 REPORT := notebooks/00_report.ipynb

@@ -24,7 +24,7 @@ from ...solve import solve_three_views
 from ..simulated.experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
 
 __all__ = ["STUDY_READING", "PLAIN_READING", "Exploration", "explore", "printed_entry",
-           "ExplorerFigure", "summary", "widget",
+           "ExplorerFigure", "summary", "standing", "widget",
            "OFFSET_MAGNIFICATION"]
 
 #: The image panels draw each point's offset (noisy - exact) magnified by this factor.
@@ -343,6 +343,107 @@ def summary(result: Exploration) -> str:
     return "\n".join(lines)
 
 
+#: Columns of ``figures/confidence_set.csv`` that, where present, say why a reading the
+#: combined test does not reject is not counted among the readings not ruled out (its rig's
+#: standing against the text).
+STANDING_COLUMNS = ("standing", "rig_standing", "reason")
+
+
+def _figures(directory, name):
+    """``name`` under ``directory`` (default the checkout's ``figures/``), or None."""
+    import pathlib
+
+    from ..report import FIGURES_DIR
+    path = pathlib.Path(FIGURES_DIR if directory is None else directory) / name
+    return pd.read_csv(path) if path.is_file() else None
+
+
+def _matching(table, row):
+    """The rows of ``table`` with every level of ``row`` (column -> level)."""
+    mask = np.ones(len(table), bool)
+    for key, value in row.items():
+        mask &= (table[key] == value).to_numpy()
+    return table[mask]
+
+
+def standing(rig, reading, tests=None, directory=None) -> str:
+    """Whether the printed tables rule out ``reading`` on ``rig``, in the report's words, and
+    by which of the tables' own tests.
+
+    The reading is *not ruled out* where it is a member of the confidence set
+    (``figures/confidence_set.csv``, its ``member`` column; aliases, the same noise relative to
+    the image, count as one); *ruled out* where the combined test rejects it; a reading the set
+    lists but does not count (a column of :data:`STANDING_COLUMNS` says why) is said to be set
+    apart.  The tables' own tests that reject it are those of ``tests`` (table -> {column of
+    the search: words}, the report's :data:`sixpoint.study.summary.TABLE_TESTS`; default every
+    fingerprint by its name) with p < 0.05, on the 300-realisation rerun
+    (``noise_confidence.csv``) where it was judged again, else on the crossed search's 100.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.protocol import Reading
+    >>> standing("guess_60cm", Reading(levels="scaled"), {"I": {"p_spread_I": "its spread"}})[:59]
+    'Ruled out: the combined test of every fingerprint gives p ='
+    >>> standing("scan_best", Reading("gaussian", "width", "shared", "scaled", "none", "basis",
+    ...                               1.0))[:15]
+    'Not ruled out: '
+    """
+    from ..simulated.protocol.confidence import CONFIDENCE_FILE, amplitude
+    from ..simulated.protocol.fingerprints import FINGERPRINTS
+    from ..simulated.protocol.search import SEARCH_DRAWS, SEARCH_FILE
+    if tests is None:
+        tests = {"": {f"p_{name}": name.replace("_", " ") for name in FINGERPRINTS}}
+    row = {"rig": rig, **reading.factors()}
+    search = _figures(directory, SEARCH_FILE)
+    if search is None:
+        return f"No verdict: {SEARCH_FILE} is not there (run `make reproduce`)."
+    look = _matching(search, row)
+    if not len(look):
+        return ("Not judged: the crossed search does not hold this reading on this rig, so the "
+                "tables neither rule it out nor keep it.")
+    look, draws = look.iloc[0], SEARCH_DRAWS
+    rerun = _figures(directory, CONFIDENCE_FILE)
+    again = _matching(rerun, row) if rerun is not None else []
+    if len(again):
+        look = again.sort_values("draws", kind="stable").iloc[-1]
+        draws = int(look["draws"])
+    members = _figures(directory, "confidence_set.csv")
+    entry = None
+    if members is not None:
+        key = {k: v for k, v in row.items() if k not in ("width", "fill")} \
+            if reading.rounding == "none" else row
+        listed = _matching(members, key)
+        if reading.rounding == "none" and len(listed):
+            mine = float(amplitude(pd.DataFrame([row])).iloc[0])
+            listed = listed[np.isclose(listed["amplitude"], mine, rtol=1e-3)]   # 4 digits
+        entry = listed.iloc[0] if len(listed) else None
+    p_all = float(entry["p_all"]) if entry is not None else float(look["p_all"])
+    p_draws = int(entry["draws"]) if entry is not None and "draws" in entry else draws
+    combined = (f"the combined test of every fingerprint gives p = {p_all:.3g} ({p_draws} "
+                "realisations)")
+    if entry is not None and bool(entry["member"]):
+        words = f"Not ruled out: a member of the confidence set; {combined}."
+    elif entry is not None:
+        reason = next((str(entry[c]) for c in STANDING_COLUMNS if c in entry.index
+                       and isinstance(entry[c], str) and entry[c]), "")
+        words = ("Set apart from the readings not ruled out" + (f" ({reason})" if reason else "")
+                 + f"; {combined}.")
+    elif p_all <= 0.05:
+        words = f"Ruled out: {combined}, at most 0.05."
+    else:
+        words = f"Not among the readings not ruled out: the confidence set does not list it; {combined}."
+    failed = [(table, text, float(look[column])) for table, own in tests.items()
+              for column, text in own.items() if column in look.index
+              and float(look[column]) < 0.05]
+    if failed:
+        words += (f" The tables' own tests it fails (p < 0.05, {draws} realisations): "
+                  + "; ".join(f"{'Table ' + t + ', ' if t else ''}{text} (p = {p:.3g})"
+                              for t, text, p in failed) + ".")
+    else:
+        words += f" It fails none of the tables' own tests (p >= 0.05, {draws} realisations)."
+    return words
+
+
 #: Where the explorer opens: the member of notebook 10's confidence set with the largest p
 #: (one reading the printed tables do not reject; the set holds others), as (rig, Reading
 #: arguments).  A test keeps it in step with ``figures/confidence_set.csv``.
@@ -353,7 +454,7 @@ PLAIN_READING = ("guess_60cm", ("uniform", "half-width", "independent", "scaled"
                                 1.0))
 
 
-def widget():
+def widget(tests=None):
     """The explorer's controls (ipywidgets) around :func:`explore`: the noise level on the paper's
     levels, the triplet, the labelled rig, and each factor of the noise protocol
     (:data:`sixpoint.study.simulated.protocol.FACTORS`: distribution, +-k as half-width or width,
@@ -384,6 +485,8 @@ def widget():
     >>> noise.value = 2.5                              # a move updates the text in place
     >>> "first-order sd" in text.value and errors.outputs == ()
     True
+    >>> "Not ruled out: " in text.value                # the study's reading, said to be so
+    True
     >>> values = {c.description: c.value for c in controls.children[:-2]}
     >>> values["rig"], values["views"]                 # it opens on the study's reading
     ('scan_best', 'shared')
@@ -391,6 +494,8 @@ def widget():
     >>> values = {c.description: c.value for c in controls.children[:-2]}
     >>> values["rig"], values["views"], values["distribution"]
     ('guess_60cm', 'independent', 'uniform')
+    >>> "Ruled out: " in text.value                    # the plain reading, said to be so
+    True
     """
     import html
 
@@ -427,7 +532,9 @@ def widget():
                              rig=values["rig"], reading=reading, plot=False)
             figure.update(result)
             image.value = figure.png()
-            text.value = f"<pre>{html.escape(summary(result))}</pre>"
+            said = standing(values["rig"], reading, tests)
+            text.value = (f"<p class='sixpoint-standing'>{html.escape(said)}</p>"
+                          f"<pre>{html.escape(summary(result))}</pre>")
         except Exception:
             errors.outputs, failed[:] = (), [True]
             with errors:                        # shows the traceback in the widget (IPython)

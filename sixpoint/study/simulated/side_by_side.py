@@ -159,6 +159,15 @@ def entry_records(name, entries) -> pd.DataFrame:
     ------
     ValueError
         ``name`` is not one of Tables I-V.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.entries import printed_entries
+    >>> from sixpoint.study.simulated.protocol import Reading
+    >>> few = [("scan_best", Reading(views="shared"))]
+    >>> records = entry_records("V", printed_entries(draws=40, members=few))
+    >>> len(records), records.loc[records["erratum"].notna(), "printed"].tolist()
+    (36, ['0.025!'])
     """
     from ..paper_tables import ground_truth
     from .entries import printed_values
@@ -251,7 +260,17 @@ def paper_grid(records, columns=COLUMNS, rows=("median", "2.5 %", "97.5 %", "rea
 
 def fit_grid(records, columns=COLUMNS, label="row") -> list:
     """The shared fit's difference from each printed entry, in units of the printed rounding,
-    in the paper's layout (each number followed by ``f``, fitted, or ``p``, predicted)."""
+    in the paper's layout (each number followed by ``f``, fitted, or ``p``, predicted; a
+    spurious root of Table II in % of the printed value).
+
+    Examples
+    --------
+    >>> r = pd.DataFrame({"row": ["+-0.5"] * 2, "root": [""] * 2, "column": ["alpha", "d1"],
+    ...                   "value": [0.527054, 0.00063], "fit": [0.527079, 0.00064],
+    ...                   "fit_roundings": [50.0, 2.0], "fit_role": ["fitted"] * 2})
+    >>> fit_grid(r, columns=("alpha", "d1"))[2].split()
+    ['+-0.5', '+50', 'f', '+2.0', 'f']
+    """
     keys = list(dict.fromkeys(zip(records["row"], records["root"])))
     by_key = {key: group.set_index("column") for key, group in
               records.groupby(["row", "root"], sort=False)}

@@ -56,7 +56,16 @@ def _row_key(row) -> tuple:
 def plain_sample(row, draws=None, rng=None) -> dict:
     """The realisations of the reading ``row`` (the search's factor -> level, ``rig``
     included; e.g. :data:`sixpoint.study.summary.PLAIN_ROW`) as the crossed search drew them
-    (default its draws and seed), from :func:`~.protocol.simulate`."""
+    (default its draws and seed), from :func:`~.protocol.simulate`.
+
+    Examples
+    --------
+    >>> row = {"rig": "guess_60cm", "distribution": "uniform", "width": "half-width",
+    ...        "views": "independent", "levels": "scaled", "rounding": "none", "points": "all",
+    ...        "fill": 1.0}
+    >>> plain_sample(row, draws=5)["one"].shape
+    (5, 7, 3)
+    """
     return _sample(_row_key(row), draws, rng)
 
 
@@ -77,7 +86,16 @@ def _sample(key, draws, rng):
 def statistics(sample) -> tuple:
     """``(printed, realisations)``: each fingerprint of :data:`STATISTICS` on the printed
     tables (float) and on every realisation of ``sample`` (:func:`~.protocol.simulate`) (draws,),
-    as the tests compute them (log10 where :data:`STATISTICS` says so)."""
+    as the tests compute them (log10 where :data:`STATISTICS` says so).
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.experiments import exact_views
+    >>> from sixpoint.study.simulated.protocol import Reading, simulate
+    >>> printed, values = statistics(simulate(exact_views(), Reading(), draws=5))
+    >>> round(10 ** printed["spread_I"], 5), values["counts_II"].shape
+    (0.00827, (5,))
+    """
     from .protocol.fingerprints import _printed_tables, _statistics, paper_fingerprints
     from .protocol.pvalues import _pattern_loglik
     printed = {k: v for k, v in paper_fingerprints().items() if k in STATISTICS}
