@@ -17,9 +17,11 @@ from pathlib import Path
 import pytest
 
 from sixpoint.study.explorer.browser import (ExplorerPage, browser_binaries, chromium, jupyterlab,
-                                    one_cell_notebook)
+                                    make_lab, one_cell_notebook, report_outputs)
 
-NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "06_explorer.ipynb"
+CHECKOUT = Path(__file__).resolve().parents[1]
+NOTEBOOK = CHECKOUT / "notebooks" / "06_explorer.ipynb"
+REPORT = CHECKOUT / "notebooks" / "00_report.ipynb"
 
 needs_browser = pytest.mark.skipif(
     not all(browser_binaries()),
@@ -129,3 +131,60 @@ def test_explorer_shows_an_error_and_clears_it(tmp_path):
         cleared = _until(page, lambda s: not s["errors"] and s["readouts"][0] == "1.50"
                          and page.shown(s))
         assert page.shown(cleared)["text"] == first["text"]
+
+
+def _summary_lines():
+    """The report's summary table as notebook 00 prints it (the README's table): its committed
+    output, line by line."""
+    import nbformat
+    notebook = nbformat.read(REPORT, as_version=4)
+    cell = next(c for c in notebook.cells if c.cell_type == "code"
+                and "summary.readme_table(table)" in c.source)
+    return "".join(o["text"] for o in cell.outputs if o.get("name") == "stdout").splitlines()
+
+
+def _holds(output, lines):
+    shown = [line.strip() for line in output.splitlines()]
+    return all(line.strip() in shown for line in lines)
+
+
+def test_the_summary_check_can_fail():
+    """The state waited for below: every line of the summary table in one output; a table with
+    a row missing or changed is not it."""
+    lines = _summary_lines()
+    assert lines[0].startswith("| the paper |") and any("| Table I |" in line for line in lines)
+    assert _holds("\n".join(lines), lines)
+    assert not _holds("\n".join(lines[:-1]), lines)
+    assert not _holds("\n".join(lines).replace("| Table I |", "| Table 1 |"), lines)
+
+
+@needs_browser
+def test_make_lab_opens_the_report_with_its_summary_table(tmp_path):
+    """`make lab` (the README's command), with --no-browser and the port and token this test
+    sets, serves the report; Chromium opens it, and the rendered page shows the summary table
+    line for line as notebook 00 printed it. Opening it leaves the checkout as it was."""
+    pytest.importorskip("jupyterlab")
+    pytest.importorskip("selenium")
+    import subprocess
+
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    from sixpoint.study.explorer.browser import TIMEOUT
+    lines = _summary_lines()
+    status = ["git", "status", "--porcelain", "--untracked-files=all"]
+    before = subprocess.run(status, cwd=CHECKOUT, capture_output=True, text=True).stdout
+    with make_lab(CHECKOUT, tmp_path / "lab") as url, \
+            chromium(tmp_path / "chromium") as driver:
+        driver.get(url)
+        wait = WebDriverWait(driver, TIMEOUT, poll_frequency=0.2)
+
+        def shown(_):
+            state = report_outputs(driver)
+            found = [o for o in state["outputs"] if _holds(o, lines)]
+            return found if state["ready"] and found else None
+        found = wait.until(shown)
+        assert len(found) == 1
+        assert "reproduced in part" in found[0]
+        driver.save_screenshot(str(tmp_path / "report.png"))
+    after = subprocess.run(status, cwd=CHECKOUT, capture_output=True, text=True).stdout
+    assert after == before

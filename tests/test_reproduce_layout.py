@@ -13,7 +13,7 @@ from sixpoint.study.simulated.protocol import Reading
 
 SHARED = Reading("uniform", "half-width", "shared", "scaled", "none", "all", 1.0)
 FEW = (("scan_best", SHARED), ("centres_fit", SHARED))
-WIDTH = 110
+WIDTH = 120                      # the long form (--long); a terminal of 120 columns
 
 
 @pytest.fixture(scope="module")
@@ -86,11 +86,11 @@ def test_verdicts_are_words_of_the_vocabulary_and_lines_are_short(table, name):
 
 def test_the_fit_is_marked_fitted_or_predicted(table):
     lines = reproduce.table_layout("V", table, FEW)
-    start = lines.index("Each printed entry beside the shared fit's value:")
+    start = lines.index("Each printed entry beside the shared fit's value (notebook 11's appendix):")
     _, rows = grid_rows(lines[start + 1:])
     assert {cells[4] for _, cells in rows} == {"predicted"}
     lines = reproduce.table_layout("IV", table, FEW)
-    start = lines.index("Each printed entry beside the shared fit's value:")
+    start = lines.index("Each printed entry beside the shared fit's value (notebook 11's appendix):")
     _, rows = grid_rows(lines[start + 1:])
     assert {cells[4] for _, cells in rows} == {"fitted"}
 

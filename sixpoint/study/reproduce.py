@@ -294,8 +294,10 @@ def table_layout(name, entries=None, members=None) -> list:
     table = table[table["table"] == name]
     lines = _wrap(f"Table {name}: {TITLES[name]}.", "")
     lines += ["Readings used:"] + [w for words in reading_words(members) for w in _wrap(words)]
+    from .simulated import side_by_side as sb
+    records = sb.entry_records(name, entries)
     rows, fits, previous, partial = [], [], None, {}
-    for _, e in table.iterrows():
+    for (_, e), (_, r) in zip(table.iterrows(), records.iterrows()):
         key = f"{e['row']} {e['root']}".strip()
         label = key if key != previous else ""
         previous = key
@@ -303,18 +305,20 @@ def table_layout(name, entries=None, members=None) -> list:
         if e["plain_found"] < 1:
             partial[e["row"]] = e["plain_found"]
         rows.append([label, e["column"], printed, _number(e["plain_median"]),
-                     f"{_number(e['plain_low'])} to {_number(e['plain_high'])}",
+                     f"{_number(e['plain_low'])} to {_number(e['plain_high'])}", r["reads"],
                      f"{_number(e['set_low'])} to {_number(e['set_high'])}", e["set_inside"],
                      e["verdict"]])
         agrees = {True: "yes", False: "no", None: "-"}[e["fit_agrees"]]
+        roundings = (e["fit"] - e["printed"]) / e["half_unit"]
         fits.append([label, e["column"], printed, _number(e["fit"]), e["fit_role"] or "-",
-                     agrees])
+                     agrees, "-" if not roundings == roundings else f"{roundings:+.3g}"])
     lines += ["", "Each printed entry beside its central 95 % bands (1000 realisations each):"]
-    lines += _grid(["row", "column", "printed", "median", "plain band", "set's band", "held by",
-                    "verdict"], rows)
+    lines += _grid(["row", "column", "printed", "median", "plain band", "reads", "set's band",
+                    "held by", "verdict"], rows)
     notes = ("The median and the plain band are the plain reading's. The set's band spans the "
              "bands of every reading not ruled out; 'held by' counts those bands that hold the "
-             "printed value.")
+             "printed value. 'reads': the printed value against the plain band; "
+             + sb.READS_RULE)
     if partial:
         notes += (" A spurious root needs three real roots; its bands are over the realisations "
                   "that have them (under the plain reading: " + ", ".join(
@@ -322,9 +326,11 @@ def table_layout(name, entries=None, members=None) -> list:
     lines += [""] + _wrap(notes, "") + _wrap("Verdicts: " + "; ".join(
         f"'{w}': {m}" for w, m in en.VERDICTS.items()) + ".", "")
     tolerance = en.fit_tolerance()
-    lines += ["", "Each printed entry beside the shared fit's value:"]
-    lines += _grid(["row", "column", "printed", "fit", "fitted or predicted", "agrees"], fits)
-    lines += [""] + _wrap(f"A fitted value agrees when it lies within the printed rounding. A "
+    lines += ["", "Each printed entry beside the shared fit's value (notebook 11's appendix):"]
+    lines += _grid(["row", "column", "printed", "fit", "fitted or predicted", "agrees",
+                    "fit - printed, in roundings"], fits)
+    lines += [""] + _wrap(f"The printed rounding is half a unit of the last printed digit. A "
+                          f"fitted value agrees when it lies within it. A "
                           f"predicted value agrees when it lies within {tolerance:.2g} of the "
                           "printed one (the fit's largest residual on what it saw), a spurious "
                           "root within 10 %.", "")

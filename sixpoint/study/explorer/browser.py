@@ -22,8 +22,8 @@ import time
 import urllib.request
 from pathlib import Path
 
-__all__ = ["TIMEOUT", "browser_binaries", "one_cell_notebook", "jupyterlab", "chromium",
-           "ExplorerPage"]
+__all__ = ["TIMEOUT", "browser_binaries", "one_cell_notebook", "jupyterlab", "make_lab",
+           "chromium", "ExplorerPage", "REPORT_OUTPUTS", "report_outputs"]
 
 #: Seconds that bound each wait (server, kernel, run-all, one update).
 TIMEOUT = 240
@@ -84,18 +84,55 @@ def jupyterlab(notebook, folder):
     root.mkdir(parents=True, exist_ok=True)
     shutil.copy(notebook, root / Path(notebook).name)
     port, token = _free_port(), os.urandom(16).hex()
+    command = [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
+               "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
+               "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
+               f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True"]
+    with _server(command, folder, port, token, None):
+        yield f"http://127.0.0.1:{port}/lab/tree/{Path(notebook).name}?token={token}"
+
+
+@contextlib.contextmanager
+def make_lab(checkout, folder):
+    """``make lab`` in ``checkout``, as a reader runs it, with ``LAB_ARGS`` setting what a test
+    needs: no browser of its own, a free local port, a token, and the page's app exposed to
+    scripts; JupyterLab's configuration, runtime, data and workspace folders under ``folder``.
+    Yields the report's URL once the server answers (``jupyter lab FILE`` serves the file's
+    folder, ``notebooks/``); on leaving, the server's process group (make and JupyterLab) is
+    ended.
+
+    Examples
+    --------
+    >>> with make_lab(".", "/tmp/lab") as url:                  # doctest: +SKIP
+    ...     print(url.split("?")[0])
+    http://127.0.0.1:.../lab/tree/00_report.ipynb
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    port, token = _free_port(), os.urandom(16).hex()
+    options = ["--no-browser", "--allow-root", "--ServerApp.ip=127.0.0.1",
+               f"--ServerApp.port={port}", "--ServerApp.port_retries=0",
+               f"--IdentityProvider.token={token}", "--LabApp.expose_app_in_browser=True"]
+    command = ["make", "--no-print-directory", "lab", f"LAB_ARGS={' '.join(options)}"]
+    with _server(command, folder, port, token, Path(checkout)):
+        yield f"http://127.0.0.1:{port}/lab/tree/00_report.ipynb?token={token}"
+
+
+@contextlib.contextmanager
+def _server(command, folder, port, token, cwd):
+    """Run ``command`` (a JupyterLab server on ``port`` with ``token``) in its own process
+    group, its Jupyter folders under ``folder``, a user's inline backend (``MPLBACKEND``
+    unset); return once its API answers (the state waited for), end the group on leaving."""
+    import signal
+
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     env.update({name: str(folder / sub) for name, sub in [
         ("JUPYTER_CONFIG_DIR", "config"), ("JUPYTER_RUNTIME_DIR", "runtime"),
         ("JUPYTER_DATA_DIR", "data"), ("JUPYTERLAB_WORKSPACES_DIR", "workspaces")]})
     log_path = folder / "server.log"
     with open(log_path, "w") as log:
-        server = subprocess.Popen(
-            [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
-             "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
-             "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
-             f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True"],
-            env=env, stdout=log, stderr=subprocess.STDOUT)
+        server = subprocess.Popen(command, env=env, cwd=cwd, stdout=log,
+                                  stderr=subprocess.STDOUT, start_new_session=True)
         try:
             deadline = time.monotonic() + TIMEOUT
             while True:                      # the state waited for: the API answers
@@ -110,13 +147,15 @@ def jupyterlab(notebook, folder):
                         raise TimeoutError(f"JupyterLab did not answer within {TIMEOUT} s:\n"
                                            f"{log_path.read_text()}") from None
                     time.sleep(0.2)
-            yield f"http://127.0.0.1:{port}/lab/tree/{Path(notebook).name}?token={token}"
+            yield
         finally:
-            server.terminate()
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(server.pid, signal.SIGTERM)
             try:
                 server.wait(timeout=60)
             except subprocess.TimeoutExpired:
-                server.kill()
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(server.pid, signal.SIGKILL)
                 server.wait()
 
 
@@ -199,6 +238,24 @@ if (!window.__sixpointClock) {
 }
 window.__sixpointClock.events = [];
 """
+
+
+#: The text of every output shown in the notebook open in the page, and whether it has loaded
+#: (its cells exist and none waits to be rendered).
+REPORT_OUTPUTS = """
+const app = window.jupyterapp;
+const w = app && app.shell.currentWidget;
+const ready = !!w && !!w.context && w.context.isReady && !!w.content && w.content.widgets
+  && w.content.widgets.length > 0;
+return {ready: !!ready,
+        outputs: Array.from(document.querySelectorAll('.jp-OutputArea-output'))
+          .map(o => o.innerText)};
+"""
+
+
+def report_outputs(driver):
+    """The outputs of the notebook open in ``driver``'s page (:data:`REPORT_OUTPUTS`)."""
+    return driver.execute_script(REPORT_OUTPUTS)
 
 
 class ExplorerPage:
