@@ -510,7 +510,7 @@ def paper_layout(name, entries=None, members=None, tests=None, verdict=()) -> li
                    f"same statistic over the plain reading's {int(tests['draws'].iloc[0])} "
                    "realisations; p: two-sided Monte Carlo, (r + 1) / (n + 1) per tail (a "
                    "pattern's log-likelihood: one tail); lowest p: the smallest p that many "
-                   "realisations allow.")
+                   "realisations allow; plain: whether the plain reading passes or fails it.")
     for w, statistic in zip(tests["words"], tests["statistic"]):
         lines += _wrap(f"{w}: {statistic}.")
     failed = tests[tests["fails"]]

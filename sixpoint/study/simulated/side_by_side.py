@@ -313,7 +313,7 @@ def own_tests_lines(tests) -> list:
                      f"{t['smallest']:.3g}", *([rerun] if tests["p_rerun"].notna().any() else []),
                      "fails" if t["fails"] else "passes"])
     header = ["test", "printed", "median", "95 % band", "p (draws)", "lowest p",
-              *(["rerun p"] if tests["p_rerun"].notna().any() else []), "plain reading"]
+              *(["rerun p"] if tests["p_rerun"].notna().any() else []), "plain"]
     widths = [max(len(str(c)) for c in column) for column in zip(header, *rows)]
     line = lambda cells: "  ".join(str(c).ljust(w) for c, w in zip(cells, widths)).rstrip()
     return [line(header), line(["-" * w for w in widths]), *(line(r) for r in rows)]
