@@ -23,6 +23,7 @@ appendix's;
 
 from __future__ import annotations
 
+import functools
 import pathlib
 import sys
 
@@ -620,6 +621,18 @@ def table_six_records_with_distance(draws=BAND_DRAWS, rng=0):
 
 
 def table_six_records(draws=BAND_DRAWS, rng=0):
+    """A copy of :func:`_table_six_records` (computed once per ``draws`` and ``rng``).
+
+    Examples
+    --------
+    >>> table_six_records(draws=40)["table"].unique().tolist()
+    ['VI']
+    """
+    return _table_six_records(draws, rng).copy()
+
+
+@functools.cache
+def _table_six_records(draws, rng):
     """Every printed entry of Table VI (13 triplets' alpha, d1, beta, d2, gamma, d3; the mean,
     sigma and sigma/mean of the first 11 rows, as printed) beside its 95 % band under Table VI's
     plain reading (independent U(-1, 1) px on a simulated sequence built to the paper's
@@ -629,7 +642,7 @@ def table_six_records(draws=BAND_DRAWS, rng=0):
 
     Examples
     --------
-    >>> six = table_six_records(draws=40)
+    >>> six = _table_six_records(40, 0)
     >>> from sixpoint.study.simulated.side_by_side import READS
     >>> len(six), set(six["reads"]) <= set(READS)
     (87, True)

@@ -24,7 +24,7 @@ from ...solve import solve_three_views
 from ..simulated.experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
 
 __all__ = ["STUDY_READING", "PLAIN_READING", "Exploration", "explore", "printed_entry",
-           "ExplorerFigure", "summary", "standing", "widget",
+           "ExplorerFigure", "summary", "standing", "buttons_standing", "widget",
            "OFFSET_MAGNIFICATION"]
 
 #: The image panels draw each point's offset (noisy - exact) magnified by this factor.
@@ -452,6 +452,29 @@ STUDY_READING = ("scan_best", ("gaussian", "width", "shared", "scaled", "none", 
 #: every point, on the first guess of the rig.
 PLAIN_READING = ("guess_60cm", ("uniform", "half-width", "independent", "scaled", "none", "all",
                                 1.0))
+
+
+def buttons_standing(tests=None, directory=None) -> str:
+    """How many readings are not ruled out (the ``member`` column of
+    ``figures/confidence_set.csv``) of the distinct readings the crossed search tried, and
+    :func:`standing` of the readings of the explorer's two buttons (:data:`STUDY_READING`,
+    :data:`PLAIN_READING`), one line each.
+
+    Examples
+    --------
+    >>> print(buttons_standing().splitlines()[2][:47])
+    the plain reading on guess_60cm: Ruled out: the
+    """
+    from ..simulated.protocol import Reading, load_search
+    from ..simulated.protocol.confidence import distinct_readings
+    members = _figures(directory, "confidence_set.csv")
+    tried = len(distinct_readings(load_search(directory)))
+    lines = [f"{int(members['member'].sum())} readings not ruled out, of {tried} distinct "
+             "readings tried"]
+    for name, (rig, levels) in (("the study's reading", STUDY_READING),
+                                ("the plain reading", PLAIN_READING)):
+        lines.append(f"{name} on {rig}: {standing(rig, Reading(*levels), tests, directory)}")
+    return "\n".join(lines)
 
 
 def widget(tests=None):

@@ -254,7 +254,16 @@ return {ready: !!ready,
 
 
 def report_outputs(driver):
-    """The outputs of the notebook open in ``driver``'s page (:data:`REPORT_OUTPUTS`)."""
+    """The outputs of the notebook open in ``driver``'s page (:data:`REPORT_OUTPUTS`): a dict
+    of ``ready`` and ``outputs``, the text of each output shown.
+
+    Examples
+    --------
+    >>> with make_lab(".", "/tmp/lab") as url, chromium("/tmp/profile") as driver:  # doctest: +SKIP
+    ...     driver.get(url)
+    ...     sorted(report_outputs(driver))
+    ['outputs', 'ready']
+    """
     return driver.execute_script(REPORT_OUTPUTS)
 
 
