@@ -101,6 +101,9 @@ def test_reproduce_one_table(capsys, tmp_path):
     assert printed in written                                 # it writes what it prints
     table = pd.read_csv(tmp_path / "table3.csv")
     assert len(table) == 36 and {"printed", "plain_low", "plain_high", "reads"} <= set(table)
+    from sixpoint.study.summary import summary_table
+    verdict = summary_table().set_index("the paper").loc["Table III", "verdict"]
+    assert set(table["table_verdict"]) == {verdict}
     tests = pd.read_csv(tmp_path / "table3_tests.csv")
     assert tests["test"].tolist() == ["p_linearity_III_IV", "p_magnitude_III_V"]
 

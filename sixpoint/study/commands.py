@@ -36,6 +36,8 @@ def _reproduce(args) -> int:
                        verdict=_verdict(name), tests=tests)
         print("\n".join(lines) + "\n")
         records = layout_records(name, entries if name in _PAPER else None)
+        row = _summary_row(name)
+        records["table_verdict"] = "" if row is None else row["verdict"]
         written += write_layout(name, lines, records, out, tests)
     shown = set(written)
     written += [p for p in reproduce(names, progress=not args.quiet, out=out,
@@ -88,17 +90,25 @@ _NO_SEARCH = ("The table's layout beside its bands needs the readings not ruled 
               "written all the same.")
 
 
+def _summary_row(name):
+    """Table ``name``'s row of the report's summary (notebook 00), or None where the files
+    under ``figures/`` it reads are not there."""
+    from .summary import summary_table
+    try:
+        return summary_table().set_index("the paper").loc[f"Table {name}"]
+    except FileNotFoundError:
+        return None
+
+
 def _verdict(name) -> list:
     """The table's verdict and its reason, from the report's summary of the files under
     ``figures/`` (notebook 00); a line saying so where those files are not there."""
     import textwrap
 
-    from .summary import summary_table
     if name not in (*_PAPER, "VI", "VII"):
         return []
-    try:
-        row = summary_table().set_index("the paper").loc[f"Table {name}"]
-    except FileNotFoundError:
+    row = _summary_row(name)
+    if row is None:
         return ["Verdict: needs the files of `make reproduce` under figures/."]
     return textwrap.wrap(f"Verdict on Table {name}: {row['verdict']}. {row['why']}", 104,
                          subsequent_indent="  ")
