@@ -546,7 +546,7 @@ def paper_layout(name, entries=None, members=None, tests=None, verdict=()) -> li
                      "paper_tables.printed_difference_check).")
     for note in notes:
         lines += _wrap(note, "")
-    lines += ["", *_wrap(sb.FIT_NOTE, "")]
+    lines += ["", *_wrap(sb.FIT_NOTE.format(tolerance=en.fit_tolerance()), "")]
     lines += sb.fit_grid(records, columns=columns, label=label)
     return lines
 

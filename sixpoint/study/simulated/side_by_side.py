@@ -39,12 +39,14 @@ READS_RULE = ("'too wide': the band holds the printed value but is wider than te
               "printed deviation from the truth (|value - truth| for alpha, beta, gamma and the "
               "mean; |d|, sigma or sigma/mean itself for the others; at least the printed "
               "rounding), so it would hold the exact value as well.")
-#: The shared fit, as the layout says where it shows it.
+#: The shared fit, as the layout says where it shows it (``tolerance``: the fit's largest residual
+#: on what it saw, :func:`~sixpoint.study.simulated.entries.fit_tolerance`).
 FIT_NOTE = ("Appendix (notebook 11), the shared fit: the rig and one noise pattern fitted "
             "together to Tables I, III and IV. Each number is its value minus the printed one, "
-            "in units of the printed rounding (half a unit of the last printed digit): within "
-            "+-1 it agrees (a spurious root of Table II: in % of the printed value, within 10 % "
-            "it agrees). f: fitted (the fit saw it), p: predicted.")
+            "in units of the printed rounding (half a unit of the last printed digit; a "
+            "spurious root of Table II: in % of the printed value). f: fitted (the fit saw it; "
+            "it agrees within +-1), p: predicted (it agrees within the fit's largest residual "
+            "on what it saw, {tolerance:.2g}, or a spurious root within 10 %).")
 #: The paper's columns of Tables I and III-V (and VI), in order.
 COLUMNS = ("alpha", "d1", "beta", "d2", "gamma", "d3")
 _NAMES = ("alpha", "beta", "gamma")
