@@ -9,8 +9,8 @@ reading (independent U(-k, k) on every coordinate, one draw scaled by k, on the 
 advance, ``guess_60cm``), written as ``tableN_ours`` as notebooks 02 and 03 write it; and
 ``fit``, the values of notebook 11's appendix -- the rig and one noise pattern fitted together
 to Tables I, III and IV (:mod:`sixpoint.study.simulated.fit.forensic`; Tables II and V and the
-asterisks are its predictions) -- written as ``tableN_fit``.  The fit's own rig is ruled out as
-a reading; its values say how far one fitted pattern reaches, not what the paper did.
+asterisks are its predictions) -- written as ``tableN_fit``.  Its values say how far one
+pattern fitted to the printed numbers reaches, not what the paper did.
 
 :func:`layout` gives what ``python -m sixpoint reproduce --table NAME`` prints for each of the
 paper's Tables I-VII: the table's own tests at the top, then the table in the paper's layout
@@ -56,8 +56,8 @@ READINGS = {
     "plain": "the text's plain reading: independent U(-k, k) on every coordinate, one draw "
              "scaled by k, on the rig set in advance (notebooks 02, 03)",
     "fit": "notebook 11's appendix: the rig and one noise pattern shared by the nine views, "
-           "scaled by k, fitted together to Tables I, III and IV (its rig is ruled out as a "
-           "reading); each printed entry beside the fit's value",
+           "scaled by k, fitted together to Tables I, III and IV (a fit to the printed "
+           "numbers, not a reading of the text); each printed entry beside the fit's value",
 }
 
 
