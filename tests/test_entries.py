@@ -11,7 +11,7 @@ from sixpoint.study.simulated.protocol import Reading, entry_bands, simulate, vi
 from sixpoint.study.simulated.rig import load_rigs
 
 SHARED = Reading("uniform", "half-width", "shared", "scaled", "none", "all", 1.0)
-FEW = [("scan_best", SHARED), ("centres_fit", SHARED)]
+FEW = [("scan_best", SHARED), ("forensic_fit", SHARED)]
 
 
 @pytest.fixture(scope="module")

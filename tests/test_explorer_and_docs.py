@@ -106,7 +106,7 @@ class TestExplorerFigure:
                             draws=20, plot=False),
                     explore(noise=2.5, triplet=(7, 8, 9), reading=Reading(views="shared"),
                             draws=20, plot=False),
-                    explore(noise=2.5, triplet=(7, 8, 9), rig="centres_fit",
+                    explore(noise=2.5, triplet=(7, 8, 9), rig="forensic_fit",
                             reading=Reading(views="shared"), draws=20, plot=False)]
         figure = ExplorerFigure()
         for result in sequence:

@@ -12,7 +12,7 @@ from sixpoint.study.simulated import entries as en
 from sixpoint.study.simulated.protocol import Reading
 
 SHARED = Reading("uniform", "half-width", "shared", "scaled", "none", "all", 1.0)
-FEW = (("scan_best", SHARED), ("centres_fit", SHARED))
+FEW = (("scan_best", SHARED), ("forensic_fit", SHARED))
 WIDTH = 110
 
 

@@ -17,7 +17,7 @@ VARIANTS = json.loads(rig.VARIANTS_FILE.read_text())
 
 def test_every_rig_names_its_rebuild():
     assert set(REBUILT_BY) == set(rig.load_rigs())
-    assert "mixed_joint" not in VARIANTS
+    assert not {"mixed_joint", "centres_fit"} & set(VARIANTS)
 
 
 def test_the_rig_moved_back_is_rebuilt():
@@ -33,10 +33,8 @@ def test_the_grid_picked_rig_is_rebuilt_by_the_scan():
         assert float(best[key]) == pytest.approx(entry[key]), key
 
 
-def test_the_fitted_rigs_are_their_committed_fits():
-    from sixpoint.study.simulated.fit import forensic, rig_centres
-    centres = rig_centres.rig_overrides(rig_centres.load_fit().iloc[0])
-    assert {k: v for k, v in VARIANTS["centres_fit"].items() if k != "description"} == centres
+def test_the_fitted_rig_is_its_committed_fit():
+    from sixpoint.study.simulated.fit import forensic
     shared = forensic.load_fit().iloc[0]
     entry = {k: v for k, v in VARIANTS["forensic_fit"].items()
              if k not in ("description", "pattern_px", "independent_px")}

@@ -12,17 +12,20 @@ from sixpoint.study.simulated.rig_standing import IN_DOUBT
 from sixpoint.study.simulated.rig import load_rigs, rig_views
 
 
-def test_the_interval_is_the_angle_at_the_object_on_a_circle():
+def test_the_interval_is_the_angle_at_the_object_on_a_circle(monkeypatch):
     """On a circle at elevation e, azimuth step s: cos t = sin^2 e + cos^2 e cos s; the rig
-    set in advance (e = 20, steps 11 ... 9) and the centres-fitted rig (e = 78.9, steps 13)."""
-    for label, e, steps in (("guess_60cm", 20.0, [11, 11, 10.5, 10, 10, 9.5, 9, 9]),
-                            ("centres_fit", 78.872505, None)):
-        if steps is None:
-            from sixpoint.study.simulated.rig import variant_overrides
-            steps = variant_overrides(label)["azimuth_steps_deg"]
-        e, s = np.radians(e), np.radians(steps)
-        expected = np.degrees(np.arccos(np.sin(e) ** 2 + np.cos(e) ** 2 * np.cos(s)))
-        np.testing.assert_allclose(rs.intervals_deg(label), expected, atol=1e-4)
+    set in advance (e = 20, steps 11 ... 9), and its steps on a level circle (e = 0: t = s)."""
+    steps = np.radians([11, 11, 10.5, 10, 10, 9.5, 9, 9])
+
+    def expected(e):
+        e = np.radians(e)
+        return np.degrees(np.arccos(np.sin(e) ** 2 + np.cos(e) ** 2 * np.cos(steps)))
+
+    np.testing.assert_allclose(rs.intervals_deg("guess_60cm"), expected(20.0), atol=1e-4)
+    level = {**rs._parameters("guess_60cm"), "elevation_deg": 0.0}
+    monkeypatch.setattr(rs, "_parameters", lambda label: level)
+    np.testing.assert_allclose(rs.intervals_deg("guess_60cm"), expected(0.0), atol=1e-4)
+    np.testing.assert_allclose(expected(0.0), np.degrees(steps))
 
 
 def test_the_extent_is_that_of_the_views_the_search_draws():
@@ -34,16 +37,14 @@ def test_the_extent_is_that_of_the_views_the_search_draws():
 
 def test_the_standing_of_every_rig():
     """The numbers of issue 39: the rigs set in advance and the grid-picked rig 8.5-10.3
-    degrees, inside; the centres-fitted rig 2.5, outside; the fit's rig 13.0 with its points to
-    534.6 px at fill 1, outside there and inside at the smaller scales."""
+    degrees, inside; the fit's rig 13.0 with its points to 534.6 px at fill 1, outside there
+    and inside at the smaller scales."""
     table = rs.rig_standing(names=RIGS)
     assert list(table.index) == list(load_rigs())
     for label in ("guess_60cm", "in_view", "scan_best"):
         assert (table.loc[label, "smallest interval (deg)"],
                 table.loc[label, "largest interval (deg)"]) == (8.5, 10.3)
         assert table.loc[label, "inside the text"] == "yes"
-    assert table.loc["centres_fit", "largest interval (deg)"] == 2.5
-    assert table.loc["centres_fit", "inside the text"] == "no"
     assert table.loc["forensic_fit", "smallest interval (deg)"] == 13.0
     assert table.loc["forensic_fit", "points at fill 1 (px)"].endswith("534.6")
     assert table.loc["forensic_fit", "inside the text"] == "at fill 0.5, 0.25"
@@ -77,15 +78,21 @@ def test_the_rigs_in_doubt_are_those_chosen_or_fitted_on_the_tables():
 
 
 def test_no_member_sits_on_a_rig_outside_the_text():
-    """The readings not ruled out on the centres-fitted rig are counted apart, never members;
-    an alias keeps the standing of its smaller image scale."""
+    """A reading not ruled out on a rig outside the text at its image scale (the fit's rig at
+    fill 1, rounded, so no alias at a smaller scale) is counted apart, never a member; the
+    committed set's members all keep the text's constraints."""
+    factors = {"distribution": "uniform", "width": "half-width", "views": "shared",
+               "levels": "scaled", "rounding": "after", "points": "all", "fill": 1.0}
+    t = pd.DataFrame([{"rig": rig, **factors, "p_all": 0.5} for rig in ("forensic_fit", "scan_best")])
+    marked = ps.confidence_set(t)
+    assert marked["not ruled out"].all() and marked["member"].tolist() == [False, True]
+    assert ps.set_summary(marked)["not ruled out, on rigs outside the text"] == 1
     members = ps.confidence_set(ps.load_search(), ps.load_search(name=ps.confidence.CONFIDENCE_FILE))
     kept = members[members["member"]]
-    assert all(rs.inside_the_text(r, f) or not a for r, f, a in
-               zip(kept["rig"], kept["fill"], kept["rounding"] != "none"))
-    assert not kept["rig"].isin(["centres_fit"]).any()
+    assert len(kept) and all(rs.inside_the_text(r, f) or not a for r, f, a in
+                             zip(kept["rig"], kept["fill"], kept["rounding"] != "none"))
     apart = members[members["not ruled out"] & ~members["member"]]
-    assert len(apart) and not apart["rig inside the text"].any()
+    assert not apart["rig inside the text"].any()
     summary = ps.set_summary(members)
     assert summary["not ruled out, on rigs outside the text"] == len(apart)
     committed = pd.read_csv(FIGURES_DIR / "confidence_set.csv", index_col=0)

@@ -16,7 +16,6 @@ RIGS = {
     "guess_60cm": "the rig set in advance",
     "in_view": "the rig set in advance, moved back",
     "scan_best": "the grid-picked rig",
-    "centres_fit": "the centres-fitted rig",
     "forensic_fit": "the fit's rig",
 }
 
@@ -28,8 +27,6 @@ RIG_DESCRIPTIONS = {
                "a 50 cm object fits the 512 px image",
     "scan_best": "the rig of a grid of rigs that best reproduces Table II's spurious roots and "
                  "the asterisks, noise-free",
-    "centres_fit": "the nine camera centres fitted by least squares to Table II's spurious "
-                   "roots and the asterisks",
     "forensic_fit": "the rig fitted together with one noise pattern to Tables I, III and IV "
                     "(notebook 11)",
 }
@@ -59,12 +56,12 @@ def rig_name(key: str) -> str:
 
     Examples
     --------
-    >>> rig_name("centres_fit")
-    'the centres-fitted rig'
+    >>> rig_name("scan_best")
+    'the grid-picked rig'
     >>> rig_name("nowhere")
     Traceback (most recent call last):
     ...
-    ValueError: `key` 'nowhere' is not a labelled rig; the rigs: ['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit']
+    ValueError: `key` 'nowhere' is not a labelled rig; the rigs: ['guess_60cm', 'in_view', 'scan_best', 'forensic_fit']
     """
     if key not in RIGS:
         raise ValueError(f"`key` {key!r} is not a labelled rig; the rigs: {list(RIGS)}")

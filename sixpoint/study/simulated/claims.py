@@ -261,9 +261,9 @@ def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=Non
     >>> set_row("c", "a criterion", [True, False], [0.2, 0.05])["verdict"]
     'undetermined'
     >>> row = set_row("c", "a criterion", [True, False, False], [0.2, 0.05, 0.01],
-    ...               rigs=["scan_best", "centres_fit", "centres_fit"],
+    ...               rigs=["scan_best", "forensic_fit", "forensic_fit"],
     ...               members=[True, True, False], plain=(False, 0.003))
-    >>> row["members it holds under"], row["without scan_best"], row["without centres_fit"]
+    >>> row["members it holds under"], row["without scan_best"], row["without forensic_fit"]
     ('1 of 2', '0 of 1: does not hold', '1 of 1: holds')
     >>> row["with the readings on rigs outside the text"], row["plain reading"]
     ('1 of 3: undetermined', 'False (0.003)')
@@ -299,7 +299,7 @@ def combined_row(single: pd.DataFrame, readings: pd.DataFrame, plain: pd.DataFra
     --------
     >>> single = pd.DataFrame([set_row("c", "a criterion", [h], [v])
     ...                        for h, v in ((True, 0.8), (False, 0.1))])
-    >>> readings = pd.DataFrame({"rig": ["scan_best", "centres_fit"], "member": [True, False]})
+    >>> readings = pd.DataFrame({"rig": ["scan_best", "forensic_fit"], "member": [True, False]})
     >>> plain = pd.DataFrame([set_row("c", "a criterion", [False], [0.0])])
     >>> row = combined_row(single, readings, plain)
     >>> row["members it holds under"], row["with the readings on rigs outside the text"]

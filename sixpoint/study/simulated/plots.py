@@ -202,7 +202,7 @@ def plot_profiles(profiles, best=None):
     parameter held at each value and the others re-fitted; ``best`` (a row of the fit) marks
     the optimum.
 
-    ``profiles``: :func:`sixpoint.study.simulated.fit.rig_centres.profiles`.
+    ``profiles``: :func:`sixpoint.study.simulated.fit.forensic.profiles`.
 
     Examples
     --------

@@ -192,7 +192,7 @@ def load_rigs(path=VARIANTS_FILE) -> dict:
     --------
     >>> rigs = load_rigs()
     >>> list(rigs), rigs["guess_60cm"].shape
-    (['guess_60cm', 'in_view', 'scan_best', 'centres_fit', 'forensic_fit'], (9, 6, 2))
+    (['guess_60cm', 'in_view', 'scan_best', 'forensic_fit'], (9, 6, 2))
     """
     labels = [load_rig_parameters()["label"], *json.loads(pathlib.Path(path).read_text())]
     return {label: rig_views(**variant_overrides(label, path)) for label in labels}

@@ -10,7 +10,7 @@ from it, each with its tolerance and the reason for it (:data:`CONSTRAINTS`):
   :data:`INTERVAL_DEG` (5 to 15 degrees): "10 degree" is one number given to one significant
   figure, and every angle from 5 to 15 degrees is 10 degrees at that precision.  The fits'
   narrower bounds, 7 to 13 degrees, leave every rig's standing as it is (the fit's rig sits on
-  their 13 degree bound, the centres-fitted rig's 2.5 degrees lie outside both);
+  their 13 degree bound);
 - the three groups of intervals in the text's order: the mean interval among views 1-3 at
   least that among views 4-6, and that at least the one among views 7-9.  "Slightly bigger" is
   read as "not smaller": at one significant figure a slight difference cannot be told from
@@ -67,17 +67,14 @@ REBUILT_BY = {
                   "looked at; rig.write_rig writes its cameras",
     "in_view": "rig.object_in_view_radius of the rig set in advance (fit.variants)",
     "scan_best": "fit.grid.scan, the grid's best rig (fit.variants)",
-    "centres_fit": "python -m sixpoint.study.simulated.fit.rig_centres, then --refine "
-                   "(data/rig/centres_fit.json); not exactly: from scratch the profile walk "
-                   "passes the committed rig and ends on the 80 degree elevation bound",
     "forensic_fit": "python -m sixpoint.study.simulated.fit.forensic (data/rig/forensic_fit.json)",
 }
 
 
 #: The rigs whose standing is in doubt: chosen or fitted on the printed tables (the grid's pick on
-#: Table II and the asterisks, the centres fitted to them, the rig fitted with a pattern to Tables
-#: I, III and IV).  Each claim is reported with and without the readings on each of them.
-IN_DOUBT = ("scan_best", "centres_fit", "forensic_fit")
+#: Table II and the asterisks, the rig fitted with a pattern to Tables I, III and IV).  Each claim
+#: is reported with and without the readings on each of them.
+IN_DOUBT = ("scan_best", "forensic_fit")
 
 
 @functools.cache
@@ -159,8 +156,8 @@ def inside_the_text(label: str, fill: float) -> bool:
 
     Examples
     --------
-    >>> inside_the_text("guess_60cm", 1.0), inside_the_text("centres_fit", 0.5)
-    (True, False)
+    >>> inside_the_text("guess_60cm", 1.0), inside_the_text("guess_60cm", 0.25)
+    (True, True)
     >>> inside_the_text("forensic_fit", 1.0), inside_the_text("forensic_fit", 0.5)
     (False, True)
     """
@@ -182,8 +179,8 @@ def rig_standing(labels=None, names=None) -> pd.DataFrame:
     Examples
     --------
     >>> table = rig_standing()
-    >>> table.loc["centres_fit", "inside the text"], table.loc["scan_best", "inside the text"]
-    ('no', 'yes')
+    >>> table.loc["forensic_fit", "inside the text"], table.loc["scan_best", "inside the text"]
+    ('at fill 0.5, 0.25', 'yes')
     """
     labels = list(load_rigs()) if labels is None else list(labels)
     rows = []

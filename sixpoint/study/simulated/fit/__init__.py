@@ -3,7 +3,6 @@
 - :mod:`.forensic`: the rig and one shared noise pattern fitted to Tables I, III and IV, its
   predictions of Tables II and V beside a baseline that needs no fit, and what the printed
   numbers can identify;
-- :mod:`.rig_centres`: the rig fitted to Table II and the asterisks;
 - :mod:`.grid`: the rig picked from a grid on Table II and the asterisks;
 - :mod:`.variants`: the generator of ``data/rig/variants.json`` from the fits above.
 

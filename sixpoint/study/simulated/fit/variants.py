@@ -2,8 +2,8 @@
 overridden by the grid scan or a committed fit, the fitted patterns beside their rigs.
 
 :mod:`sixpoint.study.simulated.rig` reads the file (``load_rigs``, ``load_pattern``).
-This module writes it from the fits beside it (:mod:`.grid`, :mod:`.rig_centres`,
-:mod:`.forensic`), so that the readers need none of them.
+This module writes it from the fits beside it (:mod:`.grid`, :mod:`.forensic`), so that the
+readers need none of them.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import json
 import pathlib
 
 from ..rig import _FITTED_KEYS, VARIANTS_FILE, load_rig_parameters, object_in_view_radius
-from . import forensic, rig_centres
+from . import forensic
 from .grid import scan
 
 __all__ = ["variant_parameters", "write_variants"]
@@ -22,15 +22,14 @@ def variant_parameters() -> dict:
     """The rigs beside the first guess, as labelled overrides of it.
 
     ``in_view`` is the guess moved back until a 50 cm object fits in the image.  ``scan_best``
-    is the best rig of :func:`.grid.scan`.  ``centres_fit`` has the camera centres fitted to
-    Table II and the asterisks (:mod:`.rig_centres`).  ``forensic_fit`` is the rig fitted with
-    one shared noise pattern to Tables I, III and IV (:mod:`.forensic`), and carries the pattern
+    is the best rig of :func:`.grid.scan`.  ``forensic_fit`` is the rig fitted with one shared
+    noise pattern to Tables I, III and IV (:mod:`.forensic`), and carries the pattern
     (``pattern_px``).
 
     Examples
     --------
     >>> sorted(variant_parameters())
-    ['centres_fit', 'forensic_fit', 'in_view', 'scan_best']
+    ['forensic_fit', 'in_view', 'scan_best']
     """
     guess = load_rig_parameters()
     best = scan().iloc[0]
@@ -44,11 +43,6 @@ def variant_parameters() -> dict:
                       "(noise-free)",
                       **{k: (int(best[k]) if k == "direction" else float(best[k]))
                          for k in _FITTED_KEYS}},
-        "centres_fit": {"description": "the camera centres fitted by least squares to Table II's "
-                        "spurious roots and the uniqueness facts, within the text's constraints "
-                        "(sixpoint.study.simulated.fit.rig_centres; a 50 cm object fills the "
-                        "image)",
-                        **rig_centres.rig_overrides(rig_centres.load_fit().iloc[0])},
         "forensic_fit": {"description": "the rig fitted together with one noise pattern shared by "
                          "the nine views and scaled by k to Tables I, III and IV, within the "
                          "text's bounds (sixpoint.study.simulated.fit.forensic; the circle "

@@ -171,7 +171,7 @@ def confidence_set(table: pd.DataFrame, confirmed: pd.DataFrame | None = None,
 
     Examples
     --------
-    >>> t = pd.DataFrame({"rig": ["scan_best", "scan_best", "centres_fit"],
+    >>> t = pd.DataFrame({"rig": ["scan_best", "scan_best", "forensic_fit"],
     ...                   "distribution": ["uniform"] * 3, "width": ["half-width"] * 3,
     ...                   "views": ["shared", "independent", "shared"], "levels": ["scaled"] * 3,
     ...                   "rounding": ["none"] * 3, "points": ["all"] * 3, "fill": [1.0] * 3,
