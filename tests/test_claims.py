@@ -57,5 +57,5 @@ def test_a_claim_is_undetermined_where_the_members_disagree():
                             {"rig": "scan_best", **dict(zip(FACTORS, ("gaussian", "width", "shared",
                              "scaled", "none", "basis", 1.0)))}])
     table = claims.set_verdicts(members, load_rigs(), draws=200).set_index("claim")
-    assert table.loc["true_found", "verdict"] == "undetermined"
+    assert table.loc["true_found", "shown by"] == "some"
     assert table.loc["true_found", "members it holds under"] == "1 of 2"

@@ -20,7 +20,9 @@ from sixpoint.study.simulated import side_by_side as sb
 from sixpoint.study.simulated.protocol import Reading
 
 SHARED = Reading("uniform", "half-width", "shared", "scaled", "none", "all", 1.0)
-FEW = (("scan_best", SHARED), ("centres_fit", SHARED))
+# the fit's rig at image scale 0.5, where it keeps the text's constraints
+FEW = (("scan_best", SHARED),
+       ("forensic_fit", Reading("uniform", "half-width", "shared", "scaled", "none", "all", 0.5)))
 CHECKOUT = pathlib.Path(__file__).resolve().parents[1]
 
 

@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 
 from sixpoint.study import summary
-from sixpoint.study.labels import CLAIM_VERDICTS, SET_IN_ADVANCE, TABLE_VERDICTS
+from sixpoint.study import labels as verdicts
+from sixpoint.study.labels import CLAIM_VERDICTS, TABLE_VERDICTS
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -40,18 +41,13 @@ def test_every_verdict_is_a_word_of_its_vocabulary(table):
                                        ("I", "II", "III", "IV", "V", "VI", "VII"))}
 
 
-def test_the_reason_says_the_rigs_were_chosen_on_the_tables(table):
-    """Tables I-V are reproduced in part only on rigs chosen on the printed tables: no reading
-    not ruled out sits on a rig set in advance, and the reasons (or the README) say so."""
-    members = pd.read_csv(FIGURES / "confidence_set.csv")
-    assert not members.loc[members["member"], "rig"].isin(SET_IN_ADVANCE).any()
-    for number in ("I", "II", "III", "IV", "V"):
+def test_the_table_verdicts_read_the_plain_reading_only(table):
+    """Tables I-V: each verdict is the rule of :func:`verdicts.table_verdict` on the plain
+    reading's p-values for the table's own tests, as the committed search has them."""
+    plain = summary.plain_reading(pd.read_csv(FIGURES / "noise_readings.csv"))
+    for number, tests in summary.TABLE_TESTS.items():
         row = table[table["the paper"] == f"Table {number}"].iloc[0]
-        assert row["verdict"] == "reproduced in part"
-        if number in ("I", "III", "IV"):
-            assert "rigs chosen on the printed tables" in row["why"]
-    assert "most sit on rigs chosen on table ii" in (ROOT / "README.md").read_text().lower().replace(
-        "\n", " ")
+        assert row["verdict"] == verdicts.table_verdict([plain[c] for c in tests])
 
 
 @pytest.fixture
@@ -59,46 +55,59 @@ def figures_copy(tmp_path):
     for name in ("noise_readings", "printed_entries", "confidence_set", "forensic_held_out",
                  "forensic_fit_summary", "claims_on_the_set", "table6_measurement_verdicts",
                  "table6_claims", "table7_paper_errors", "table7_reference_rules",
-                 "reconstruction_real", "confidence_levels"):
+                 "reconstruction_real", "confidence_levels", "claims_printed_and_plain",
+                 "two_view_comparison", "table6_band_verdicts"):
         shutil.copy(FIGURES / f"{name}.csv", tmp_path)
     return tmp_path
 
 
-def test_a_table_becomes_reproduced_when_the_plain_reading_passes(figures_copy):
-    """The rule can fail the other way: raise the plain reading's p for Table III's tests and
-    put every value in its band, and the verdict moves to 'reproduced'."""
+def _with_plain_p(figures_copy, columns, p):
     search = pd.read_csv(figures_copy / "noise_readings.csv")
     plain = summary.plain_reading(search).name
-    for column in summary.TABLE_TESTS["III"]:
-        search.loc[plain, column] = 0.5
+    search.loc[plain, list(columns)] = p
     search.to_csv(figures_copy / "noise_readings.csv", index=False)
-    entries = pd.read_csv(figures_copy / "printed_entries.csv", index_col=0)
-    entries.loc[entries["table"] == "III", "verdict"] = "inside both"
-    entries.to_csv(figures_copy / "printed_entries.csv")
-    moved = summary.summary_table(figures_copy).set_index("the paper")
+    return summary.summary_table(figures_copy).set_index("the paper")
+
+
+def test_a_table_becomes_reproduced_when_the_plain_reading_passes(figures_copy):
+    """The rule can fail the other way: raise the plain reading's p for Table III's tests and
+    the verdict moves to 'reproduced'; Table I's stays."""
+    moved = _with_plain_p(figures_copy, summary.TABLE_TESTS["III"], 0.5)
     assert moved.loc["Table III", "verdict"] == "reproduced"
-    assert moved.loc["Table I", "verdict"] == "reproduced in part"
+    assert moved.loc["Table I", "verdict"] == "not reproduced"
 
 
-def test_a_table_is_not_reproduced_when_no_reading_that_remains_passes_its_tests(figures_copy):
-    members = pd.read_csv(figures_copy / "confidence_set.csv", index_col=0)
-    members["p_linearity_V"] = 0.01
-    members.to_csv(figures_copy / "confidence_set.csv")
-    moved = summary.summary_table(figures_copy).set_index("the paper")
+def test_a_table_is_not_reproduced_when_the_plain_reading_fails_every_test(figures_copy):
+    moved = _with_plain_p(figures_copy, summary.TABLE_TESTS["V"], 0.01)
     assert moved.loc["Table V", "verdict"] == "not reproduced"
     assert moved.loc["Table IV", "verdict"] == "reproduced in part"
 
 
-def test_a_claim_holds_when_every_reading_not_ruled_out_agrees(figures_copy):
-    claims = pd.read_csv(figures_copy / "claims_on_the_set.csv")
-    claims.loc[claims["claim"] == "graceful", "members it holds under"] = "22 of 22"
-    claims.loc[claims["claim"] == "true_found", "members it holds under"] = "0 of 22"
-    claims.to_csv(figures_copy / "claims_on_the_set.csv", index=False)
+def test_no_verdict_word_moves_with_the_readings_not_ruled_out(figures_copy, table):
+    """The readings not ruled out were selected on the printed tables: they stand in the
+    reasons, never in the words. Make every one fail every test, or drop all but one, and no
+    verdict word moves."""
+    members = pd.read_csv(figures_copy / "confidence_set.csv", index_col=0)
+    tests = sorted({c for t in summary.TABLE_TESTS.values() for c in t})
+    for changed in (members.assign(**{c: 0.001 for c in tests}), members.iloc[:1]):
+        changed.to_csv(figures_copy / "confidence_set.csv")
+        moved = summary.summary_table(figures_copy)
+        assert moved["verdict"].tolist() == table["verdict"].tolist()
+
+
+def test_a_claim_moves_with_the_printed_numbers_and_the_plain_reading(figures_copy):
+    """Set the plain reading's outcome to what the printed numbers show, and the claim's
+    verdict follows the printed numbers: 'holds' or 'does not hold' in place of 'undetermined'."""
+    on_set = pd.read_csv(figures_copy / "claims_on_the_set.csv")
+    printed = summary.printed_claims().set_index("claim")["printed"]
+    for claim in ("graceful", "true_found"):
+        on_set.loc[on_set["claim"] == claim, summary.PLAIN_CLAIM] = f"{printed[claim]} (0)"
+    on_set.to_csv(figures_copy / "claims_on_the_set.csv", index=False)
     moved = summary.summary_table(figures_copy)
-    verdicts = dict(zip(moved["prints or claims"], moved["verdict"]))
-    assert verdicts[summary._CLAIMS["graceful"]] == "holds"
-    assert verdicts[summary._CLAIMS["true_found"]] == "does not hold"
-    assert verdicts[summary._CLAIMS["uniqueness"]] == "undetermined"
+    verdicts_ = dict(zip(moved["prints or claims"], moved["verdict"]))
+    assert verdicts_[summary._CLAIMS["graceful"]] == "does not hold"      # printed: no
+    assert verdicts_[summary._CLAIMS["true_found"]] == "holds"            # printed: yes
+    assert verdicts_[summary._CLAIMS["uniqueness"]] == "undetermined"
 
 
 def test_the_plain_reading_is_one_row_of_the_search():
@@ -114,3 +123,14 @@ def test_the_report_tables_are_in_step(name, make):
     committed = pd.read_csv(FIGURES / f"{name}.csv", index_col=0).fillna("")
     made = make(FIGURES).fillna("")
     assert committed.astype(str).values.tolist() == made.astype(str).values.tolist()
+
+
+def test_the_plain_reading_says_the_same_of_each_claim_in_notebooks_03_and_10():
+    """Notebook 03 (claims_printed_and_plain) and notebook 10 (claims_on_the_set) judge each
+    claim under the plain reading with the same criterion: one voice."""
+    three = pd.read_csv(FIGURES / "claims_printed_and_plain.csv").set_index("claim")
+    ten = pd.read_csv(FIGURES / "claims_on_the_set.csv").set_index("claim")[summary.PLAIN_CLAIM]
+    for claim, row in three.iterrows():
+        word, number = ten[claim].split(" ", 1)
+        assert word == str(row["plain reading"]), claim
+        assert float(number.strip("()")) == float(row["under the plain reading"]), claim

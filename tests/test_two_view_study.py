@@ -77,4 +77,4 @@ def test_members_that_disagree_leave_the_claim_undetermined():
     every_point = {"rig": "scan_best",
                    **Reading(views="shared", levels="scaled", points="all").factors()}
     row = set_verdicts(pd.DataFrame([shared, every_point]), draws=100).iloc[0]
-    assert row["members it holds under"] == "1 of 2" and row["verdict"] == "undetermined"
+    assert row["members it holds under"] == "1 of 2" and row["shown by"] == "some"

@@ -3,7 +3,7 @@ evidence fixed in advance."""
 
 import pytest
 
-from sixpoint.study import verdicts
+from sixpoint.study import labels as verdicts
 from sixpoint.study.labels import CLAIM_VERDICTS, TABLE_VERDICTS
 
 

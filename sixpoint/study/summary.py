@@ -17,10 +17,13 @@ import pathlib
 import numpy as np
 import pandas as pd
 
-from .labels import CLAIM_VERDICTS, RIGS, SET_IN_ADVANCE, TABLE_VERDICTS
-from .simulated.protocol.search import SEARCH_DRAWS
+from .labels import (ALPHA, CLAIM_VERDICTS, RIGS, RULES, TABLE_VERDICTS,
+                     claim_verdict, method_verdict, table_verdict)
+from .simulated.printed_claims import printed_claims
+from .simulated.protocol import SEARCH_DRAWS, p_floor
 
-__all__ = ["PLAIN_ROW", "TABLE_TESTS", "summary_table", "readme_table", "open_choices",
+__all__ = ["PLAIN_ROW", "TABLE_TESTS", "summary_table", "readme_table", "readme_rules",
+           "search_counts", "rig_table", "claims_by_rig", "open_choices",
            "discrepancies", "method_check", "identifiability", "printed_deviation_rms"]
 
 COLUMNS = ["the paper", "prints or claims", "regenerated here", "verdict", "why", "notebook"]
@@ -53,6 +56,9 @@ _PRINTS = {
     "IV": "triplet 4,5,6 at the same levels: 18 values and their d",
     "V": "triplet 7,8,9 at the same levels: 18 values and their d",
 }
+
+#: The column of ``claims_on_the_set.csv`` that says whether a claim holds under the plain reading.
+PLAIN_CLAIM = "plain reading"
 
 #: Each claim judged on the readings not ruled out: the section it stands in, and its words.
 _CLAIM_SECTIONS = {"three_views_beat_two": "Sec. V-C"}
@@ -88,9 +94,10 @@ def _count(text):
     return int(k), int(n)
 
 
-def _p(value, draws=SEARCH_DRAWS):
-    """A two-sided Monte Carlo p in words; at its floor, 2 / (draws + 1), it says so."""
-    if value > 2 / (draws + 1) + 1e-9:
+def _p(value, column, draws=SEARCH_DRAWS):
+    """A Monte Carlo p in words; at its floor on ``draws`` realisations (:func:`p_floor` of the
+    test ``column``), it says so."""
+    if value > p_floor(column, draws) + 1e-9:
         return f"p = {value:.2g}"
     return f"p = {value:.2g}, the lowest possible"
 
@@ -155,62 +162,49 @@ def _table_rows(directory):
     rows = []
     for table, tests in TABLE_TESTS.items():
         mine = entries[entries["table"] == table]
-        n = len(mine)
+        p_values = {words: float(plain[c]) for c, words in tests.items()}
+        column = {words: c for c, words in tests.items()}
+        verdict = table_verdict(list(p_values.values()))
+        passes = [w for w, p in p_values.items() if p >= ALPHA]
+        fails = [w for w, p in p_values.items() if p < ALPHA]
+        passing = members[np.all([members[c] >= ALPHA for c in tests], axis=0)]
         in_plain = int(mine["verdict"].isin(["inside both", "inside the plain band only"]).sum())
-        rejected = {words: float(plain[c]) for c, words in tests.items() if plain[c] < 0.05}
-        passing = members[np.all([members[c] >= 0.05 for c in tests], axis=0)]
-        on_fitted = int((~passing["rig"].isin(SET_IN_ADVANCE)).sum())
-        regenerated = [f"{in_plain} of {n} printed numbers in the plain reading's 95 % band",
-                       f"{len(passing)} of the {len(members)} readings not ruled out pass the "
-                       "table's own tests"]
-        regenerated += [f"the plain reading fails {w}: {_p(p)}" for w, p in rejected.items()]
-        worst = min(rejected, key=rejected.get) if rejected else None
-        if table == "V":
-            line = held.loc["Table V, every value"]
-            fit = (f"the fit predicts {_count(line['agree'])[0]} of its 18 values (the truth, "
-                   f"with no fit: {_count(line['baseline agrees'])[0]})")
-            regenerated.append(f"the fit predicts {line['agree']} values; the truth, with no "
-                               f"fit, {line['baseline agrees']}")
-        elif table == "II":
-            true = held.loc[[h for h in held.index if h.startswith("Table II, the true")][0]]
-            spurious = held.loc["Table II, the spurious roots"]
-            fit = (f"the fit predicts {true['agree']} true-root values (a printed row of Table I, "
-                   f"with no fit: {true['baseline agrees']}) and {spurious['agree']} spurious ones")
-            regenerated.append(fit)
-        else:
-            fit = ("the readings that pass sit on rigs chosen on the printed tables"
-                   if len(passing) and on_fitted == len(passing) else
-                   "readings on a rig set in advance pass")
-        size = _effect_size(table, plain, mine)
-        # The rule: reproduced where the plain reading passes the table's own tests and holds
-        # its values; in part where it fails them but readings not ruled out pass them; not
-        # reproduced where no reading that remains passes them.
-        if not rejected and in_plain == n:
-            verdict, why = "reproduced", "The plain reading passes the table's tests and holds " \
-                                         "every value."
-        elif len(passing):
-            verdict = "reproduced in part"
-            failed = (f"The plain reading fails {worst} (p = {rejected[worst]:.2g}{size})"
-                      if worst else "The plain reading fails the tests together")
-            why = f"{failed}; {fit}."
-        else:
-            verdict = "not reproduced"
-            why = "No reading that remains passes the table's own tests."
+        regenerated = [f"the plain reading {'passes' if p >= ALPHA else 'fails'} {w}: "
+                       f"{_p(p, column[w])}" for w, p in p_values.items()]
+        regenerated += [f"{in_plain} of {len(mine)} printed numbers in the plain reading's 95 % "
+                        "band",
+                        f"{len(passing)} of the {len(members)} readings not ruled out pass the "
+                        "table's tests, on rigs chosen on the printed tables"]
+        regenerated += [f"the appendix's fit predicts {h[len(f'Table {table}, '):]}: hits "
+                        f"{line['agree']}, misses {line['miss'].split(' of ')[0]}; "
+                        f"{line['baseline']}: {line['baseline agrees']}; random patterns of the "
+                        f"fit's size: p = {line['p random']:.2g}"
+                        for h, line in held.iterrows() if h.startswith(f"Table {table},")]
+        said = []
+        if passes:
+            said.append("passes " + " and ".join(f"{w} ({_p(p_values[w], column[w])})"
+                                                 for w in passes))
+        if fails:
+            said.append("fails " + " and ".join(
+                f"{w} ({_p(p_values[w], column[w])}{_effect_size(column[w], plain, mine)})"
+                for w in fails))
+        why = f"The plain reading {' but '.join(said)}."
         rows.append({"the paper": f"Table {table}", "prints or claims": _PRINTS[table],
                      "regenerated here": "; ".join(regenerated), "verdict": verdict, "why": why,
                      "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
     return rows
 
 
-def _effect_size(table, plain, entries) -> str:
-    """How far the plain reading misses, where one number says it: Table I's sigma/mean (the
-    geometric mean over the invariants of the plain reading's median against the printed one),
-    and the size of the deviations over Tables III-V (the search's magnitude ratio)."""
-    if table == "I":
+def _effect_size(column, plain, entries) -> str:
+    """How far the plain reading misses on the test ``column``, where one number says it:
+    Table I's spread by its sigma/mean (the plain reading's median against the printed one,
+    over the three invariants), and the size of the deviations over Tables III-V by the search's
+    magnitude ratio."""
+    if column == "p_spread_I":
         rows = entries[entries["row"] == "sigma/mean"]
-        ratio = float(np.exp(np.mean(np.log(rows["plain_median"] / rows["printed"]))))
-        return f"; sigma/mean {ratio:.0f} times the printed"
-    if table in ("III", "IV", "V"):
+        ratio = rows["plain_median"] / rows["printed"]
+        return f"; sigma/mean {ratio.min():.0f} to {ratio.max():.0f} times the printed"
+    if column == "p_magnitude_III_V":
         return f"; {plain['magnitude_ratio']:.0f} times the printed ones"
     return ""
 
@@ -222,7 +216,7 @@ def _method_row():
             "prints or claims": "invariants, cameras and reconstruction from 6 points in 3 views",
             "regenerated here": f"two routes on {check['problems']} exact random problems: "
                                 "certificates and relative errors below 1e-8",
-            "verdict": "reproduced" if exact else "not reproduced",
+            "verdict": method_verdict(exact),
             "why": "Both routes recover the invariants exactly; each erratum found in the text is "
                    "checked by a test."
             if exact else "A route fails on exact data.",
@@ -230,17 +224,24 @@ def _method_row():
 
 
 def _table_six_row(directory):
-    bands = _read(directory, "table6_measurement_verdicts").set_index("reading")
-    inside = [_count(v) for v in bands["entries inside the 95 % band"]]
-    k_lo, n = min(inside)
-    k_hi, _ = max(inside)
+    def span(name, column):
+        counts = [_count(v) for v in _read(directory, name)[column]]
+        return f"{min(counts)[0]} to {max(counts)[0]} of {counts[0][1]}"
+
+    inside = "entries inside the 95 % band"
+    exact, measured = span("table6_band_verdicts", inside), span("table6_measurement_verdicts",
+                                                                  inside)
+    d = span("table6_measurement_verdicts", "d (from the mean of the first 11 rows) inside")
+    stars = span("table6_measurement_verdicts", "asterisks matched")
     return {"the paper": "Table VI",
             "prints or claims": "13 triplets of a real 24-view sequence: 39 values, mean, sigma",
-            "regenerated here": f"a simulated sequence built to the text: {k_lo} to {k_hi} of {n} "
-                                f"values in the 95 % band, by noise reading ({len(bands)} tried)",
-            "verdict": "not testable",
-            "why": "The images are not public; a simulated sequence built to the text holds "
-                   f"{k_lo} to {k_hi} of the {n} values in its bands.",
+            "regenerated here": f"simulated sequences built to the text: {exact} values in the "
+                                f"95 % band, {measured} with a +-2 mm error in the ground truth; "
+                                f"with it, d {d}, asterisks {stars}",
+            "verdict": table_verdict(None),
+            "why": f"The images are not public; simulated sequences built to the text hold "
+                   f"{exact} values in their 95 % bands, {measured} with a +-2 mm error in the "
+                   "ground truth.",
             "notebook": "09"}
 
 
@@ -255,7 +256,7 @@ def _table_seven_row(directory):
                                 "five reference points chosen (the paper's "
                                 f"{100 * paper['rel_error'].min():.2g} to "
                                 f"{100 * paper['rel_error'].max():.2g} %)",
-            "verdict": "not testable",
+            "verdict": table_verdict(None),
             "why": "The wooden-house images are not public; on public images the median error is "
                    f"{100 * ours['median_rel_error'].min():.2g} to "
                    f"{100 * ours['median_rel_error'].max():.2g} %, the paper's at most "
@@ -272,59 +273,70 @@ def _reconstruction_row(directory):
             "regenerated here": f"{len(real)} image triplets of two public sequences: median "
                                 f"reprojection error {median.min():.2g} to {median.max():.2g} px "
                                 "by triplet",
-            "verdict": "not testable",
+            "verdict": table_verdict(None),
             "why": "The wooden house is not public; on public images the median reprojection "
                    f"error is {median.min():.2g} to {median.max():.2g} px by triplet.",
             "notebook": "05"}
 
 
+def _plain_claims(directory) -> dict:
+    """Whether each claim of Sec. V-C and VI-A holds under the plain reading, from
+    ``claims_on_the_set.csv``'s column :data:`PLAIN_CLAIM` ("True (0.44)": the word, then the
+    number behind it)."""
+    column = _read(directory, "claims_on_the_set").set_index("claim")[PLAIN_CLAIM]
+    return {claim: str(text).split(" ")[0] == "True" for claim, text in column.items()}
+
+
 def _claim_rows(directory):
     on_set = _read(directory, "claims_on_the_set").set_index("claim")
+    printed = printed_claims().set_index("claim")
+    plain = _plain_claims(directory)
     rows = []
     for claim, words in _CLAIMS.items():
-        row = on_set.loc[claim]
-        k, n = _count(row["members it holds under"])
-        verdict = {n: "holds", 0: "does not hold"}.get(k, "undetermined")
+        shown = printed.loc[claim]
+        verdict = claim_verdict(shown["printed"], [plain[claim]])
+        k, n = _count(on_set.loc[claim, "members it holds under"])
+        alone = [rig for rig in RIGS if f"without {rig}" in on_set
+                 and _count(str(on_set.loc[claim, f"without {rig}"]).split(":")[0])[1] == 0]
+        on_print = ("The paper prints no number for it" if shown["printed"] is None else
+                    f"The printed numbers {'show' if shown['printed'] else 'do not show'} it "
+                    f"({shown['number']})")
+        why = (f"{on_print}; the plain reading {'shows' if plain[claim] else 'does not show'} "
+               f"it; {k} of the {n} readings not ruled out do"
+               + "".join(f", and all {n} sit on {RIGS[rig]}" for rig in alone) + ".")
         section = _CLAIM_SECTIONS.get(claim, "Sec. VI-A")
         rows.append({"the paper": f"{section} claim", "prints or claims": words,
-                     "regenerated here": f"holds under {k} of the {n} readings not ruled out",
-                     "verdict": verdict,
-                     "why": {"holds": "It holds under every reading not ruled out.",
-                             "does not hold": "It fails under every reading not ruled out."}.get(
-                                 verdict, f"It holds under {k} of the {n} readings not ruled "
-                                          "out and fails under the rest."),
-                     "notebook": "10" if claim != "three_views_beat_two" else "07, 10"})
+                     "regenerated here": f"on the printed numbers: {shown['criterion']}; the same "
+                                         "criterion under the plain reading and under each "
+                                         "reading not ruled out",
+                     "verdict": verdict, "why": why,
+                     "notebook": "03, 10" if claim != "three_views_beat_two" else "07, 10"})
     return rows
 
 
+#: The simulations of the real sequence fixed in advance (``figures/table6_claims.csv``'s
+#: readings not chosen on any printed table).
+TABLE_SIX_FIXED = ("independent", "shared (detector)")
+
+
 def _table_six_claims(directory):
-    """Sec. VI-B's claims on the real sequence. The images are not public, so a claim is judged
-    on the printed Table VI and on the simulated sequence's noise readings: it holds where the
-    printed numbers and every simulated reading show it, does not hold where none does, and is
-    undetermined otherwise; not testable where the paper prints no numbers for it or where no
-    simulation can stand for its explanation."""
+    """Sec. VI-B's claims on the real sequence, judged by :func:`~.labels.claim_verdict` on
+    the printed Table VI (whether it is consistent with the claim) and on the simulated
+    sequences fixed in advance (:data:`TABLE_SIX_FIXED`); the readings chosen on Tables I-V go
+    into the reason."""
     claims = _read(directory, "table6_claims")
     rows = []
     for claim, group in claims.groupby("claim", sort=False):
         printed = group["printed"].iloc[0]
-        simulated = group["simulated"].astype(str).eq("True")
-        testable = str(group["testable"].iloc[0]) == "yes"
-        if pd.isna(printed):
-            verdict, why = "not testable", "The paper prints no numbers for it."
-        elif not testable:
-            verdict = "not testable"
-            why = ("The printed numbers show it, but no simulation here models its cause, a corner "
-                   "that moves with the view.")
-        else:
-            shown = str(printed) == "True"
-            if shown and simulated.all():
-                verdict = "holds"
-            elif not shown and not simulated.any():
-                verdict = "does not hold"
-            else:
-                verdict = "undetermined"
-            why = (f"The printed numbers {'show' if shown else 'do not show'} it; "
-                   f"{int(simulated.sum())} of {len(group)} simulated noise readings do.")
+        printed = None if pd.isna(printed) else str(printed) == "True"
+        shows = group["simulated"].astype(str).eq("True")
+        fixed = group["reading"].isin(TABLE_SIX_FIXED).to_numpy()
+        verdict = claim_verdict(printed, shows[fixed].tolist())
+        on_print = ("The paper prints no number for it" if printed is None else
+                    f"The printed Table VI {'shows' if printed else 'does not show'} it")
+        why = (f"{on_print}; {int(shows[fixed].sum())} of the {int(fixed.sum())} simulated "
+               f"sequences fixed in advance do, {int(shows[~fixed].sum())} of the "
+               f"{int((~fixed).sum())} chosen on Tables I-V.")
         rows.append({"the paper": "Sec. VI-B claim", "prints or claims": f"{claim} (Sec. VI-B)",
                      "regenerated here": "judged on the printed Table VI and on the simulated "
                                          "sequence", "verdict": verdict, "why": why,
@@ -375,6 +387,94 @@ def readme_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def readme_rules() -> str:
+    """Each verdict's rule in one line (:data:`~.labels.RULES`), as the README and the report
+    show them beside the summary table.
+
+    Examples
+    --------
+    >>> print(readme_rules().splitlines()[0])
+    - The method: reproduced if both routes recover the invariants of exact random problems to 1e-8, not reproduced otherwise.
+    """
+    return "\n".join(f"- {what[0].upper()}{what[1:]}: {rule}" for what, rule in RULES.items())
+
+
+def search_counts(directory=None) -> pd.Series:
+    """The crossed search in numbers: the readings crossed and the distinct ones, the
+    realisations behind each p, the readings not ruled out and the rigs they sit on.
+
+    Examples
+    --------
+    >>> counts = search_counts()
+    >>> counts["realisations per reading"]
+    100
+    """
+    search, rerun = _read(directory, "noise_readings"), _read(directory, "noise_confidence")
+    levels, members = _read(directory, "confidence_levels"), _read(directory, "confidence_set")
+    kept = members["member"]
+    return pd.Series({
+        "readings crossed": len(search),
+        "distinct readings (rescalings merged)": int(levels.loc[levels["factor"] == "rig",
+                                                                "tried"].sum()),
+        "realisations per reading": SEARCH_DRAWS,
+        "realisations in the reruns of readings near 5 %": " or ".join(
+            str(d) for d in sorted(set(rerun["draws"]) | set(members["draws"]) - {SEARCH_DRAWS})),
+        "readings not ruled out": int(kept.sum()),
+        "rigs they sit on": "; ".join(RIGS[r] for r in dict.fromkeys(members.loc[kept, "rig"])),
+        "not ruled out but on rigs outside the text (set apart)": int(
+            (members["not ruled out"] & ~kept).sum()),
+    })
+
+
+def rig_table(directory=None) -> pd.DataFrame:
+    """Every rig of the study against the text's constraints (``rig_standing.csv``, notebook
+    08), in the reader's names: the angle successive camera centres subtend at the object, the
+    six points' extent in the image, whether the rig is inside the text and why not.
+
+    Examples
+    --------
+    >>> rig_table().loc["the rig set in advance", "inside the text"]
+    'yes'
+    """
+    rigs = _read(directory, "rig_standing")
+    table = pd.DataFrame({
+        "intervals (deg)": [f"{a:g} to {b:g}" for a, b in
+                            zip(rigs["smallest interval (deg)"], rigs["largest interval (deg)"])],
+        "points at image scale 1 (px)": rigs["points at fill 1 (px)"],
+        "inside the text": rigs["inside the text"],
+        "why": rigs["why"]}).set_axis(rigs["name"], axis=0)
+    table.index.name = "rig"
+    return table
+
+
+def claims_by_rig(directory=None) -> pd.DataFrame:
+    """Each claim of Sec. V-C and VI-A on the printed numbers, under the plain reading, under
+    the readings not ruled out, without each rig whose standing is in doubt and with the
+    readings set apart on rigs outside the text (``claims_on_the_set.csv``, notebook 10).
+
+    Examples
+    --------
+    >>> table = claims_by_rig()
+    >>> table.loc["graceful", "on the printed numbers"]
+    'no'
+    """
+    on_set = _read(directory, "claims_on_the_set").set_index("claim")
+    printed = printed_claims().set_index("claim")["printed"]
+    words = {True: "yes", False: "no", None: "not printed"}
+    table = pd.DataFrame({"on the printed numbers": [words[printed[c]] for c in on_set.index],
+                          "under the plain reading": [
+                              f"{'yes' if w == 'True' else 'no'} {n}" for w, n in
+                              (str(v).split(" ", 1) for v in on_set[PLAIN_CLAIM])],
+                          "readings not ruled out": on_set["members it holds under"]},
+                         index=on_set.index)
+    for column in on_set.columns:
+        if column.startswith(("without ", "with the readings")):
+            rig = column.removeprefix("without ")
+            table[f"without {RIGS[rig]}" if rig in RIGS else column] = [
+                str(v).split(":")[0] for v in on_set[column]]
+    return table
+
+
 #: Each factor of the crossed search (the columns of ``noise_readings.csv``), and its levels,
 #: in words.
 FACTOR_WORDS = {
@@ -406,8 +506,8 @@ def open_choices(directory=None) -> pd.DataFrame:
     >>> table = open_choices()
     >>> table.loc["across the levels k", "ruled out"]
     'a fresh draw per level'
-    >>> int(table["tried"].prod())
-    7776
+    >>> int(table["tried"].prod()) == search_counts()["readings crossed"]
+    True
     """
     search = _read(directory, "noise_readings")
     members = _read(directory, "confidence_set")
@@ -437,7 +537,8 @@ def discrepancies(directory=None) -> pd.DataFrame:
     from . import paper_tables
     search = _read(directory, "noise_readings")
     plain = plain_reading(search)
-    noise = _with_plain(search, {k: v for k, v in PLAIN_ROW.items() if k not in ("rig", "fill")})
+    noise = _with_plain(search, {k: v for k, v in PLAIN_ROW.items()
+                                 if k not in ("rig", "fill", "width")})
     low, high = search.loc[noise, "magnitude_ratio"].agg(["min", "max"])
     fit = _fit_summary(directory)
     held = _read(directory, "forensic_held_out").set_index("held out")
@@ -451,18 +552,20 @@ def discrepancies(directory=None) -> pd.DataFrame:
     rows = [
         ("Tables III-V under the plain reading: deviations from the truth", 54,
          f"{plain['magnitude_ratio']:.0f} times the printed ones (median of the realisations); "
-         f"with its noise on any rig and image scale tried, {low:.0f} to {high:.0f} times",
+         f"independent uniform noise on every point, on any rig, image scale and meaning of +-k "
+         f"tried, {low:.2g} to {high:.2g} times",
          "the unstated rig and noise: independent noise on every point passes on no rig"),
         ("Tables III-V: the d columns", 54, "differences from the truth, not from the mean",
          "erratum of the captions"),
         ("Tables I, III, IV fitted by a rig and one shared pattern: residuals", 51,
-         f"rms {float(fit['rms_residual']):.2g}, about "
-         f"{float(fit['rms_residual']) / float(fit['printed_rounding']):.0f} times the printed "
-         "rounding",
+         f"rms {float(fit['rms_residual']):.2g}, about {fit['rms_over_rounding']} times the "
+         "printed rounding",
          "unknown: ideal cameras against the paper's nine real ones, or noise not wholly shared; "
          "the printed numbers cannot tell them apart"),
         ("Table V, predicted by that fit", v_n,
-         f"{v_agree} of {v_n} values within the fit's largest residual (the truth: {v_base})",
+         f"{v_agree} of {v_n} values within the fit's largest residual, {v_n - v_agree} missed "
+         f"(the truth: {v_base}; random patterns of the fit's size: p = "
+         f"{float(held.loc['Table V, every value', 'p random']):.2g})",
          "unknown; the fit never saw Table V"),
         ("Table II's spurious roots, predicted by that fit", s_n,
          f"{s_agree} of {s_n} within 10 %", "unknown; the fit never saw Table II"),

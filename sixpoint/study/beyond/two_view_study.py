@@ -261,14 +261,14 @@ def set_verdicts(members: pd.DataFrame, draws=100, rng=0, progress=None) -> pd.D
     :func:`two_view_comparison_under` with ``draws`` paired draws per level and each choice of
     the seventh point: one row as :func:`sixpoint.study.simulated.claims.set_verdicts` writes
     them (the criterion :data:`SET_CRITERION`, how many members it holds under, the smallest
-    share won by three views, and the verdict -- "undetermined" where the members disagree).
+    share won by three views, and which members show it -- "some" where they disagree).
 
     Examples
     --------
     >>> from sixpoint.study.simulated.protocol import Reading
     >>> members = pd.DataFrame([{"rig": "in_view", **Reading(views="shared").factors()}])
     >>> set_verdicts(members, draws=10).columns.tolist()
-    ['claim', 'criterion', 'members it holds under', 'number behind it', 'verdict']
+    ['claim', 'criterion', 'members it holds under', 'number behind it', 'shown by']
     """
     from ..simulated.claims import set_row
     from ..simulated.protocol import FACTORS, Reading

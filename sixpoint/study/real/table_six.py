@@ -38,7 +38,7 @@ from ..paper_tables import load_paper_table
 
 __all__ = ["PAPER_TRUTH", "TRIPLETS", "PORTIONS", "cube_corners", "choose_basis", "six_points",
            "azimuths", "distance_residuals", "views", "simulate", "table_bands", "band_verdicts",
-           "claim_verdicts", "error_bands", "DISTANCE_ONE", "MEASUREMENT_CM", "UNTESTABLE"]
+           "claim_verdicts", "error_bands", "DISTANCE_ONE", "MEASUREMENT_CM"]
 
 #: Table VI's printed ground truth.
 PAPER_TRUTH = np.array([3.155082, 1.357450, 0.073426])
@@ -326,19 +326,13 @@ def _relative_errors(closest):
         return np.abs(closest - PAPER_TRUTH) / np.abs(PAPER_TRUTH)
 
 
-#: What the simulation says of the two claims the paper explains by a corner that moves.
-UNTESTABLE = ("not testable by a simulation without a corner whose physical point moves with the "
-              "view direction (the paper's explanation)")
-
-
 def claim_verdicts(reading, portion="quarter of the area", level=1.0, draws=1000,
                    rng=0) -> pd.DataFrame:
     """The claims of Sec. VI-B judged from ``draws`` realisations under ``reading``, and on the
-    printed table itself: one row per claim with ``simulated`` and ``printed`` verdicts, and
-    ``testable``: whether a simulation without the paper's explanation can test the claim.
+    printed table itself: one row per claim with ``simulated`` and ``printed`` verdicts.
     The paper explains two of them (the largest distance not the best, distance 2 degraded) by
     corners that are not the same physical point from view to view; no reading here models
-    that, so their simulated verdicts test the model, not the paper.
+    that, and the simulated verdicts say what the readings without it give.
 
     Examples
     --------
@@ -389,14 +383,12 @@ def claim_verdicts(reading, portion="quarter of the area", level=1.0, draws=1000
             ("gamma has the larger relative error", gamma_worse, relative, printed_relative)):
         (s_holds, s_evidence), (p_holds, p_evidence) = test(simulated), test(paper)
         rows.append({"claim": claim, "simulated": bool(s_holds), "simulated evidence": s_evidence,
-                     "printed": bool(p_holds), "printed evidence": p_evidence,
-                     "testable": (UNTESTABLE if test in (largest_not_best, two_degraded)
-                                  else "yes")})
+                     "printed": bool(p_holds), "printed evidence": p_evidence})
     one = float(np.nanmedian(relative[n:]))
     rows.append({"claim": "at distance 1 the results are too bad to be useful",
                  "simulated": one > 0.5, "simulated evidence": f"median relative error {one:.2g} "
                  f"over {DISTANCE_ONE} (holds: above 0.5)", "printed": None,
-                 "printed evidence": "not printed", "testable": "yes"})
+                 "printed evidence": "not printed"})
     return pd.DataFrame.from_records(rows)
 
 

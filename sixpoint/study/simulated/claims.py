@@ -238,35 +238,36 @@ PLAIN = ("guess_60cm", Reading(levels="scaled"))
 
 
 def _verdict(holds) -> str:
-    """ "holds" when every entry of ``holds`` does, "does not hold" when none does,
-    "undetermined" when they disagree, "none" when there is no entry."""
+    """Which readings show the claim: "all" when every entry of ``holds`` does, "none" when
+    none does, "some" when they disagree, "no reading" when there is no entry.  These are
+    counts, not verdicts: a verdict reads only evidence fixed in advance
+    (:func:`sixpoint.study.labels.claim_verdict`)."""
     if not len(holds):
-        return "none"
-    return "holds" if holds.all() else "does not hold" if not holds.any() else "undetermined"
+        return "no reading"
+    return "all" if holds.all() else "none" if not holds.any() else "some"
 
 
 def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=None) -> dict:
     """One claim's row of :func:`set_verdicts` from whether it holds under each reading not
     ruled out (``holds``) and the number behind it under each (``numbers``).
 
-    ``members`` (default all) marks the readings on rigs inside the text; the verdict is taken
-    over them: "holds" under every member, "does not hold" under none, "undetermined" where they
-    disagree.  With ``rigs`` (each reading's rig) the row also gives the count and verdict
-    without each rig whose standing is in doubt (:data:`.rig_standing.IN_DOUBT`), and
-    with the readings on rigs outside the text added; with ``plain`` ((holds, number) under
+    ``members`` (default all) marks the readings on rigs inside the text; ``shown by`` says
+    which of them show the claim: "all", "none" or "some".  With ``rigs`` (each reading's rig)
+    the row also gives the same count without each rig whose standing is in doubt
+    (:data:`.rig_standing.IN_DOUBT`), and with the readings on rigs outside the text added; with ``plain`` ((holds, number) under
     the plain reading) the claim's outcome there.
 
     Examples
     --------
-    >>> set_row("c", "a criterion", [True, False], [0.2, 0.05])["verdict"]
-    'undetermined'
+    >>> set_row("c", "a criterion", [True, False], [0.2, 0.05])["shown by"]
+    'some'
     >>> row = set_row("c", "a criterion", [True, False, False], [0.2, 0.05, 0.01],
     ...               rigs=["scan_best", "forensic_fit", "forensic_fit"],
     ...               members=[True, True, False], plain=(False, 0.003))
     >>> row["members it holds under"], row["without scan_best"], row["without forensic_fit"]
-    ('1 of 2', '0 of 1: does not hold', '1 of 1: holds')
+    ('1 of 2', '0 of 1: none', '1 of 1: all')
     >>> row["with the readings on rigs outside the text"], row["plain reading"]
-    ('1 of 3: undetermined', 'False (0.003)')
+    ('1 of 3: some', 'False (0.003)')
     """
     from .rig_standing import IN_DOUBT
     holds, numbers = np.asarray(holds, bool), np.asarray(numbers, float)
@@ -276,7 +277,7 @@ def set_row(claim, criterion, holds, numbers, rigs=None, members=None, plain=Non
            "members it holds under": f"{int(kept.sum())} of {len(kept)}",
            "number behind it": (f"{np.min(values):.2g} to {np.max(values):.2g}" if len(values)
                                 else "-"),
-           "verdict": _verdict(kept)}
+           "shown by": _verdict(kept)}
     if rigs is not None:
         rigs = np.asarray(rigs, object)
         for rig in IN_DOUBT:
@@ -303,17 +304,17 @@ def combined_row(single: pd.DataFrame, readings: pd.DataFrame, plain: pd.DataFra
     >>> plain = pd.DataFrame([set_row("c", "a criterion", [False], [0.0])])
     >>> row = combined_row(single, readings, plain)
     >>> row["members it holds under"], row["with the readings on rigs outside the text"]
-    ('1 of 1', '1 of 2: undetermined')
+    ('1 of 1', '1 of 2: some')
     """
     def number(text):
         return float(str(text).split(" to ")[0])
 
-    holds = (single["verdict"] == "holds").to_numpy()
+    holds = (single["shown by"] == "all").to_numpy()
     first = single.iloc[0]
     members = (readings["member"].to_numpy(bool) if "member" in readings
                else np.ones(len(readings), bool))
     return set_row(first["claim"], first["criterion"], holds,
                    [number(v) for v in single["number behind it"]],
                    rigs=readings["rig"].tolist(), members=members,
-                   plain=(plain.iloc[0]["verdict"] == "holds",
+                   plain=(plain.iloc[0]["shown by"] == "all",
                           number(plain.iloc[0]["number behind it"])))

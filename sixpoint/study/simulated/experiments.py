@@ -30,7 +30,7 @@ from ...routes import DEFAULT_METHOD
 __all__ = ["SIX_POINTS_FILE", "TABLE_I_TRIPLETS", "TABLE_II_TRIPLETS", "NOISE_LEVELS",
            "paper_points", "ground_truth", "exact_views", "paper_noise", "closest_solution",
            "solve_closest", "closest_in_batch", "table_one", "table_two", "noise_table", "monte_carlo",
-           "monte_carlo_table", "triplet_spread_deg", "distance_study", "noise_table_verdicts"]
+           "monte_carlo_table", "triplet_spread_deg", "distance_study"]
 
 #: Seed of the one-draw protocol (the stand-in for the paper's unknown draw) used by the notebooks.
 PAPER_SEED = 1995
@@ -272,36 +272,3 @@ def verdict(holds: bool, statement: str, evidence: str, condition: str | None = 
     """A claim's verdict line: "holds", "does not hold" or "holds only if ...", with numbers."""
     word = "holds" if holds else ("holds only if " + condition if condition else "does not hold")
     return f"{statement}: {word} -- {evidence}"
-
-
-def noise_table_verdicts(tables: dict) -> list:
-    """The verdicts of Sec. VI-A.3's claims from :func:`monte_carlo_table` per triplet label:
-    the true solution is always found, degradation is graceful up to +-5.5 px, and the
-    uniqueness of the solution depends on the camera positions (the triplet).
-
-    Examples
-    --------
-    >>> mc = {label: monte_carlo_table(t, levels=(0.5, 5.5), draws=10, rng=0)
-    ...       for label, t in (("1,2,3", (1, 2, 3)), ("4,5,6", (4, 5, 6)))}
-    >>> [line.split(":")[0] for line in noise_table_verdicts(mc)]
-    ['The true solution is always among the solutions', 'Degradation is graceful up to +-5.5 px', 'The uniqueness of the solution depends on the triplet']
-    """
-    found = {label: t["found_share"].to_numpy() for label, t in tables.items()}
-    unique = {label: t["unique_share"].to_numpy() for label, t in tables.items()}
-    names = ["alpha_p50", "beta_p50", "gamma_p50"]
-    median_error = {label: np.abs(t[names].to_numpy() - ground_truth()).max(axis=1)
-                    for label, t in tables.items()}
-    shares = {k: round(float(v.mean()), 3) for k, v in unique.items()}
-    return [
-        verdict(all(f.min() == 1 for f in found.values()),
-                "The true solution is always among the solutions",
-                "share of draws with a solution within 10 %: "
-                + str({k: np.round(v, 3).tolist() for k, v in found.items()})),
-        verdict(all(np.all(np.diff(e) > -1e-3) and e[-1] < 0.1 for e in median_error.values()),
-                "Degradation is graceful up to +-5.5 px",
-                "largest median error over alpha, beta, gamma per level: "
-                + str({k: np.round(v, 3).tolist() for k, v in median_error.items()})),
-        verdict(np.ptp(list(shares.values())) >= 0.05,
-                "The uniqueness of the solution depends on the triplet",
-                f"mean share of unique solutions: {shares} (depends: a spread of at least 0.05)"),
-    ]

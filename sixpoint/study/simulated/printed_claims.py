@@ -14,14 +14,14 @@ import pandas as pd
 from scipy import stats
 
 from ..paper_tables import NOISE_LEVELS, ground_truth, load_paper_table
-from .claims import NOTICED
+from .claims import NOTICED, PLAIN, PRACTICAL, practical_verdicts
 
-__all__ = ["PRINTED_CRITERIA", "printed_claims"]
+__all__ = ["PRINTED_CRITERIA", "printed_claims", "claims_printed_and_plain"]
 
 #: The criterion applied to the printed values for each claim, in words.
 PRINTED_CRITERIA = {
-    "graceful": "the printed relative error of Tables III-V grows with the level, by no more "
-                "than a quarter backwards, and stays below 10 % at +-5.5 px",
+    "graceful": "the printed relative error of Tables III-V grows with the level, no error "
+                "above 1.25 times the next level's, and stays below 10 % at +-5.5 px",
     "true_found": "every printed value of Tables I and III-V lies within 10 % of the truth",
     "uniqueness": "the asterisks: none on 1,2,3 and 7,8,9, every level of 4,5,6 up to +-3.5 px",
     "triplets_alike": f"the three printed relative errors at +-1.5 px within a factor {NOTICED:g}",
@@ -31,6 +31,7 @@ PRINTED_CRITERIA = {
 }
 
 _NAMES = ["alpha", "beta", "gamma"]
+
 
 
 def _relative_error(table: pd.DataFrame) -> np.ndarray:
@@ -62,7 +63,12 @@ def printed_claims() -> pd.DataFrame:
     at = NOISE_LEVELS.index(1.5)
     factor = float(error[:, at].max() / error[:, at].min())
     rho = float(stats.spearmanr(np.arange(len(one)), _relative_error(one)).statistic)
-    rows = [("graceful", graceful, f"largest at +-5.5 px {error[:, -1].max():.2g}"),
+    ratio = error[:, :-1] / error[:, 1:]
+    at_fall = np.unravel_index(np.argmax(ratio), ratio.shape)
+    names = ("III", "IV", "V")
+    rows = [("graceful", graceful, f"Table {names[at_fall[0]]}'s error at "
+             f"+-{NOISE_LEVELS[at_fall[1]]} px is {ratio[at_fall]:.2g} times that at "
+             f"+-{NOISE_LEVELS[at_fall[1] + 1]} px, at most 1.25 allowed"),
             ("true_found", bool(np.all(every < 0.1)), f"largest {every.max():.2g}"),
             ("uniqueness", unique, f"asterisks on 1,2,3: {int(stars[0].sum())}, on 7,8,9: "
              f"{int(stars[2].sum())}, on 4,5,6 up to +-3.5 px: {int(stars[1][up_to].sum())} of "
@@ -72,3 +78,24 @@ def printed_claims() -> pd.DataFrame:
             ("three_views_beat_two", None, "not printed")]
     return pd.DataFrame([{"claim": c, "criterion": PRINTED_CRITERIA[c], "printed": p,
                           "number": n} for c, p, n in rows])
+
+
+def claims_printed_and_plain(draws=1000, rng=3) -> pd.DataFrame:
+    """Each claim of :data:`~.claims.PRACTICAL` on the printed numbers (:func:`printed_claims`)
+    and under the plain reading (:data:`~.claims.PLAIN`, ``draws`` realisations of the whole experiment),
+    with the criterion of each: one row per claim.
+
+    Examples
+    --------
+    >>> table = claims_printed_and_plain(draws=20)
+    >>> table.columns.tolist()
+    ['claim', 'on the printed numbers', 'printed', 'under the plain reading', 'plain reading']
+    """
+    from .rig import load_rigs
+    rig, reading = PLAIN
+    plain = practical_verdicts(load_rigs()[rig], reading, draws, rng, rig)
+    printed = printed_claims().set_index("claim")
+    return pd.DataFrame([{"claim": claim, "on the printed numbers": printed.loc[claim, "number"],
+                          "printed": printed.loc[claim, "printed"],
+                          "under the plain reading": f"{plain[claim][1]:.2g}",
+                          "plain reading": plain[claim][0]} for claim in PRACTICAL])
