@@ -132,7 +132,7 @@ def test_the_explorer_opens_on_the_sets_most_compatible_member():
     top = members[members["member"]].sort_values("p_all", ascending=False, kind="stable").iloc[0]
     rig, levels = STUDY_READING
     assert (top["rig"], *(top[f] for f in ps.FACTORS)) == (rig, *levels)
-    assert PLAIN_READING[1] == tuple(getattr(ps.Reading(levels="scaled"), f) for f in ps.FACTORS)
+    assert PLAIN_READING == ("guess_60cm", tuple(getattr(ps.Reading(), f) for f in ps.FACTORS))
 
 
 def test_each_held_out_group_has_a_baseline_under_the_same_rule():

@@ -21,6 +21,7 @@ from sixpoint.study.paper_tables import NOISE_LEVELS
 from sixpoint.study.simulated import rig_standing
 from sixpoint.study.simulated.fit import forensic, identifiability
 from sixpoint.study.simulated.protocol import P_FLOORS, SEARCH_DRAWS
+from sixpoint.study.simulated.protocol.confidence import CONFIRM_DRAWS, SECOND_DRAWS
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"
@@ -45,13 +46,24 @@ def _claims(m):
         n, counts.get("holds", 0), counts.get("does not hold", 0), counts.get("undetermined", 0)]
 
 
+def _tables_with(verdict):
+    table = _csv("summary").set_index("the paper")["verdict"]
+    return {t.removeprefix("Table ") for t, v in table.items()
+            if t.startswith("Table ") and t.removeprefix("Table ") in
+            ("I", "II", "III", "IV", "V") and v == verdict}
+
+
+def _listed(text):
+    return set(re.split(r",\s*|\s+and\s+", text.strip()))
+
+
 def _fit(key):
     fit = _csv("forensic_fit_summary", index_col=0)["value"]
     return fit[key]
 
 
 def _plain_magnitude():
-    return float(summary.plain_reading(_csv("noise_readings"))["magnitude_ratio"])
+    return float(summary.plain_look(FIGURES)[0]["magnitude_ratio"])
 
 
 #: (phrase, check of its match): the README's and the report's stated numbers and their sources.
@@ -72,12 +84,22 @@ STATED = [
     # the Python floor is tested in tests/test_python_floor.py
     (r"3\.11\.5", lambda m: True),
     # the answer: Tables III-V under the plain reading, and the claims' verdicts
-    (r"about (\d+) times the printed ones", lambda m: int(m[1]) == round(_plain_magnitude(), -1)),
-    (r"Of the (\d+) claims judged, (\d+) holds?, (\d+) do not hold and (\d+) are undetermined",
+    (r"about (\d+) times in Tables III-V", lambda m: int(m[1]) == round(_plain_magnitude(), -1)),
+    (r"Tables ([IV, and]+?) are not reproduced, and Tables? ([IV, and]+?) only in part",
+     lambda m: _listed(m[1]) == _tables_with("not reproduced")
+     and _listed(m[2]) == _tables_with("reproduced in part")),
+    (r"Of\s+the\s+(\d+)\s+claims\s+judged,\s+(\d+)\s+holds?,\s+(\d+)\s+do\s+not\s+hold\s+and\s+"
+     r"(\d+)\s+are\s+undetermined",
      _claims),
     # the level of every test, and the bands' coverage
     (r"at\s+(\d+) %", lambda m: float(m[1]) == 100 * labels.ALPHA),
-    (r"below (0\.05)", lambda m: float(m[1]) == labels.ALPHA),
+    (r"(?:below|near) (0\.05)", lambda m: float(m[1]) == labels.ALPHA),
+    (r"on (\d+) or (\d+) realisations", lambda m: (int(m[1]), int(m[2])) == (
+        SECOND_DRAWS, CONFIRM_DRAWS)),
+    (r"the plain reading is judged on (\d+)", lambda m: int(m[1]) == int(
+        summary.plain_look(FIGURES)[1])),
+    (r"always judged again on (\d+)", lambda m: int(m[1]) == CONFIRM_DRAWS == int(
+        summary.plain_look(FIGURES)[1])),
     (r"(\d+) % (?:Monte Carlo )?bands?|(\d+) % band", lambda m: (m[1] or m[2]) == "95"),
     # the paper's levels
     (r"\+-(\d+\.\d) to \+-(\d+\.\d)", lambda m: (float(m[1]), float(m[2])) == (
@@ -165,5 +187,5 @@ def test_a_number_without_a_source_is_caught(monkeypatch):
 def test_a_drifted_number_fails_its_check():
     """The check can fail: 'about 30 times' against the search's magnitude ratio."""
     phrase, check = next((p, c) for p, c in STATED if p.startswith("about"))
-    assert not check(re.search(phrase, "about 30 times the printed ones"))
+    assert not check(re.search(phrase, "about 30 times in Tables III-V"))
     assert SEARCH_DRAWS == 100

@@ -56,16 +56,19 @@ def figures_copy(tmp_path):
                  "forensic_fit_summary", "claims_on_the_set", "table6_measurement_verdicts",
                  "table6_claims", "table7_paper_errors", "table7_reference_rules",
                  "reconstruction_real", "confidence_levels", "claims_printed_and_plain",
-                 "two_view_comparison", "table6_band_verdicts"):
+                 "two_view_comparison", "table6_band_verdicts", "noise_confidence"):
         shutil.copy(FIGURES / f"{name}.csv", tmp_path)
     return tmp_path
 
 
 def _with_plain_p(figures_copy, columns, p):
-    search = pd.read_csv(figures_copy / "noise_readings.csv")
-    plain = summary.plain_reading(search).name
-    search.loc[plain, list(columns)] = p
-    search.to_csv(figures_copy / "noise_readings.csv", index=False)
+    """The plain reading's last look (its row of the rerun) with the p of ``columns`` set to
+    ``p``; the summary the files then decide."""
+    rerun = pd.read_csv(figures_copy / "noise_confidence.csv")
+    plain = summary._with_plain(rerun, summary.PLAIN_ROW)
+    assert plain.sum() == 1
+    rerun.loc[plain, list(columns)] = p
+    rerun.to_csv(figures_copy / "noise_confidence.csv", index=False)
     return summary.summary_table(figures_copy).set_index("the paper")
 
 
@@ -77,10 +80,13 @@ def test_a_table_becomes_reproduced_when_the_plain_reading_passes(figures_copy):
     assert moved.loc["Table I", "verdict"] == "not reproduced"
 
 
-def test_a_table_is_not_reproduced_when_the_plain_reading_fails_every_test(figures_copy):
-    moved = _with_plain_p(figures_copy, summary.TABLE_TESTS["V"], 0.01)
-    assert moved.loc["Table V", "verdict"] == "not reproduced"
-    assert moved.loc["Table IV", "verdict"] == "reproduced in part"
+def test_a_table_is_reproduced_in_part_or_not_as_its_tests_pass(figures_copy):
+    """One of Table V's two tests passing gives 'reproduced in part'; Table II's two failing
+    give 'not reproduced'."""
+    moved = _with_plain_p(figures_copy, ["p_linearity_V"], 0.5)
+    assert moved.loc["Table V", "verdict"] == "reproduced in part"
+    moved = _with_plain_p(figures_copy, summary.TABLE_TESTS["II"], 0.01)
+    assert moved.loc["Table II", "verdict"] == "not reproduced"
 
 
 def test_no_verdict_word_moves_with_the_readings_not_ruled_out(figures_copy, table):

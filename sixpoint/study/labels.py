@@ -44,8 +44,8 @@ RIG_DESCRIPTIONS = {
 SET_IN_ADVANCE = ("guess_60cm", "in_view")
 
 #: The text's plain reading of its noise protocol, in words.
-PLAIN_READING = ("independent uniform noise in +-k px on every coordinate of every point, one "
-                 "draw per view scaled by k, on the rig set in advance")
+PLAIN_READING = ("independent uniform noise in +-k px on every coordinate of every point, "
+                 "drawn afresh at each level, on the rig set in advance")
 
 #: A printed table, or the method: how much of it this study regenerates.
 TABLE_VERDICTS = ("reproduced", "reproduced in part", "not reproduced", "not testable")

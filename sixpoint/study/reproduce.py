@@ -514,10 +514,13 @@ def paper_layout(name, entries=None, members=None, tests=None, verdict=()) -> li
                    "realisations allow; plain: whether the plain reading passes or fails it.")
     for w, statistic in zip(tests["words"], tests["statistic"]):
         lines += _wrap(f"{w}: {statistic}.")
-    failed = tests[tests["fails"]]
-    lines += _wrap("The plain reading fails the table where one of these tests gives p < 0.05"
-                   + (": here " + " and ".join(failed["words"]) + "; these decide the verdict."
-                      if len(failed) else "; here none does."), "")
+    failed, passed = tests[tests["fails"]], tests[~tests["fails"]]
+    lines += _wrap("Each test is judged on the plain reading's last look (the rerun's p where "
+                   "there is one) at 5 %; the verdict is reproduced if it passes every test, "
+                   "reproduced in part if some, not reproduced if none. Here it "
+                   + (f"fails {' and '.join(failed['words'])}" if len(failed) else "fails none")
+                   + (f" and passes {' and '.join(passed['words'])}." if len(passed) else
+                      " and passes none."), "")
     lines += list(verdict)
     columns = ("alpha", "beta", "gamma") if name == "II" else sb.COLUMNS
     label = "triplet" if name == "II" else ("noise" if name in ("III", "IV", "V") else "row")

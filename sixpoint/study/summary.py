@@ -20,9 +20,9 @@ import pandas as pd
 from .labels import (ALPHA, CLAIM_VERDICTS, RIGS, RULES, TABLE_VERDICTS,
                      claim_verdict, method_verdict, table_verdict)
 from .simulated.printed_claims import printed_claims
-from .simulated.protocol import SEARCH_DRAWS, p_floor
+from .simulated.protocol import PLAIN, SEARCH_DRAWS, p_floor
 
-__all__ = ["PLAIN_ROW", "TABLE_TESTS", "summary_table", "readme_table", "readme_rules",
+__all__ = ["PLAIN_ROW", "TABLE_TESTS", "plain_look", "summary_table", "readme_table", "readme_rules",
            "search_counts", "rig_table", "claims_by_rig", "open_choices",
            "discrepancies", "method_check", "identifiability", "printed_deviation_rms"]
 
@@ -31,11 +31,11 @@ COLUMNS = ["the paper", "prints or claims", "regenerated here", "verdict", "why"
 #: The plain reading's row of ``figures/noise_readings.csv``: uniform noise in +-k (half-width
 #: k), independent across views, one draw scaled by k, no rounding, every point, on the rig set
 #: in advance at its own image scale.
-PLAIN_ROW = {"rig": "guess_60cm", "distribution": "uniform", "width": "half-width",
-             "views": "independent", "levels": "scaled", "rounding": "none", "points": "all",
-             "fill": 1.0}
+PLAIN_ROW = {"rig": PLAIN[0], **PLAIN[1].factors()}
 
 #: Each table's own tests in the crossed search (columns of ``noise_readings.csv``), in words.
+#: The pattern of asterisks, over Tables I and III-V, is the evidence of the uniqueness claim
+#: (Sec. VI-A.3) and is judged in that claim's row.
 TABLE_TESTS = {
     "I": {"p_spread_I": "its spread", "p_offset_I": "its offset from the truth"},
     "II": {"p_agreement_II": "the spread of its true roots", "p_counts_II": "its root counts"},
@@ -97,7 +97,7 @@ def _count(text):
 def _p(value, column, draws=SEARCH_DRAWS):
     """A Monte Carlo p in words; at its floor on ``draws`` realisations (:func:`p_floor` of the
     test ``column``), it says so."""
-    if value > p_floor(column, draws) + 1e-9:
+    if value > 1.01 * p_floor(column, draws):             # the files keep four decimals
         return f"p = {value:.2g}"
     return f"p = {value:.2g}, the lowest possible"
 
@@ -122,6 +122,25 @@ def plain_reading(search: pd.DataFrame) -> pd.Series:
     if mask.sum() != 1:
         raise ValueError(f"`search` holds {int(mask.sum())} rows of the plain reading, not 1")
     return search[mask].iloc[0]
+
+
+def plain_look(directory=None) -> tuple:
+    """The plain reading's last look and its realisations: its row of the rerun
+    (``noise_confidence.csv``, where the search judges it again on more realisations), else its
+    row of the crossed search.  The tables' verdicts read this row.
+
+    Examples
+    --------
+    >>> row, draws = plain_look()
+    >>> row["rig"], row["levels"], draws
+    ('guess_60cm', 'fresh', 1000)
+    """
+    rerun = _read(directory, "noise_confidence")
+    mask = _with_plain(rerun, PLAIN_ROW)
+    if mask.sum() == 1:
+        row = rerun[mask].iloc[0]
+        return row, int(row["draws"])
+    return plain_reading(_read(directory, "noise_readings")), SEARCH_DRAWS
 
 
 def method_check(problems: int = 200, rng: int = 0) -> dict:
@@ -153,8 +172,7 @@ def method_check(problems: int = 200, rng: int = 0) -> dict:
 
 
 def _table_rows(directory):
-    search = _read(directory, "noise_readings")
-    plain = plain_reading(search)
+    plain, draws = plain_look(directory)
     entries = _read(directory, "printed_entries")
     members = _read(directory, "confidence_set")
     members = members[members["member"]]
@@ -170,7 +188,8 @@ def _table_rows(directory):
         passing = members[np.all([members[c] >= ALPHA for c in tests], axis=0)]
         in_plain = int(mine["verdict"].isin(["inside both", "inside the plain band only"]).sum())
         regenerated = [f"the plain reading {'passes' if p >= ALPHA else 'fails'} {w}: "
-                       f"{_p(p, column[w])}" for w, p in p_values.items()]
+                       f"{_p(p, column[w], draws)} ({draws} realisations)"
+                       for w, p in p_values.items()]
         regenerated += [f"{in_plain} of {len(mine)} printed numbers in the plain reading's 95 % "
                         "band",
                         f"{len(passing)} of the {len(members)} readings not ruled out pass the "
@@ -182,13 +201,14 @@ def _table_rows(directory):
                         for h, line in held.iterrows() if h.startswith(f"Table {table},")]
         said = []
         if passes:
-            said.append("passes " + " and ".join(f"{w} ({_p(p_values[w], column[w])})"
+            said.append("passes " + " and ".join(f"{w} ({_p(p_values[w], column[w], draws)})"
                                                  for w in passes))
         if fails:
             said.append("fails " + " and ".join(
-                f"{w} ({_p(p_values[w], column[w])}{_effect_size(column[w], plain, mine)})"
+                f"{w} ({_p(p_values[w], column[w], draws)}"
+                f"{_effect_size(column[w], plain, mine)})"
                 for w in fails))
-        why = f"The plain reading {' but '.join(said)}."
+        why = f"On {draws} realisations the plain reading {' but '.join(said)}."
         rows.append({"the paper": f"Table {table}", "prints or claims": _PRINTS[table],
                      "regenerated here": "; ".join(regenerated), "verdict": verdict, "why": why,
                      "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
@@ -315,8 +335,9 @@ def _claim_rows(directory):
 
 
 #: The simulations of the real sequence fixed in advance (``figures/table6_claims.csv``'s
-#: readings not chosen on any printed table).
-TABLE_SIX_FIXED = ("independent", "shared (detector)")
+#: readings): independent noise only.  The detector's shared pattern came after the search of
+#: Tables I-V had favoured shared patterns, and the other two are that search's choices.
+TABLE_SIX_FIXED = ("independent",)
 
 
 def _table_six_claims(directory):
@@ -334,9 +355,12 @@ def _table_six_claims(directory):
         verdict = claim_verdict(printed, shows[fixed].tolist())
         on_print = ("The paper prints no number for it" if printed is None else
                     f"The printed Table VI {'shows' if printed else 'does not show'} it")
-        why = (f"{on_print}; {int(shows[fixed].sum())} of the {int(fixed.sum())} simulated "
-               f"sequences fixed in advance do, {int(shows[~fixed].sum())} of the "
-               f"{int((~fixed).sum())} chosen on Tables I-V.")
+        simulated = ("the simulated sequence with independent noise "
+                     f"{'shows' if shows[fixed].all() else 'does not show'} it"
+                     if fixed.sum() == 1 else f"{int(shows[fixed].sum())} of the "
+                     f"{int(fixed.sum())} simulated sequences fixed in advance do")
+        why = (f"{on_print}; {simulated}; {int(shows[~fixed].sum())} of the "
+               f"{int((~fixed).sum())} chosen after the search of Tables I-V do.")
         rows.append({"the paper": "Sec. VI-B claim", "prints or claims": f"{claim} (Sec. VI-B)",
                      "regenerated here": "judged on the printed Table VI and on the simulated "
                                          "sequence", "verdict": verdict, "why": why,
@@ -461,7 +485,8 @@ def claims_by_rig(directory=None) -> pd.DataFrame:
     on_set = _read(directory, "claims_on_the_set").set_index("claim")
     printed = printed_claims().set_index("claim")["printed"]
     words = {True: "yes", False: "no", None: "not printed"}
-    table = pd.DataFrame({"on the printed numbers": [words[printed[c]] for c in on_set.index],
+    table = pd.DataFrame({"criterion": on_set["criterion"],
+                          "on the printed numbers": [words[printed[c]] for c in on_set.index],
                           "under the plain reading": [
                               f"{'yes' if w == 'True' else 'no'} {n}" for w, n in
                               (str(v).split(" ", 1) for v in on_set[PLAIN_CLAIM])],
@@ -536,7 +561,7 @@ def discrepancies(directory=None) -> pd.DataFrame:
     """
     from . import paper_tables
     search = _read(directory, "noise_readings")
-    plain = plain_reading(search)
+    plain, _ = plain_look(directory)
     noise = _with_plain(search, {k: v for k, v in PLAIN_ROW.items()
                                  if k not in ("rig", "fill", "width")})
     low, high = search.loc[noise, "magnitude_ratio"].agg(["min", "max"])

@@ -22,6 +22,7 @@ from ...batch import solve_three_views_batch
 from ...error_model import first_order_sd
 from ...solve import solve_three_views
 from ..simulated.experiments import NOISE_LEVELS, closest_in_batch, ground_truth, paper_noise
+from ..simulated.protocol import PLAIN as _PLAIN
 
 __all__ = ["STUDY_READING", "PLAIN_READING", "Exploration", "explore", "printed_entry",
            "ExplorerFigure", "summary", "standing", "buttons_standing", "widget",
@@ -448,10 +449,10 @@ def standing(rig, reading, tests=None, directory=None) -> str:
 #: (one reading the printed tables do not reject; the set holds others), as (rig, Reading
 #: arguments).  A test keeps it in step with ``figures/confidence_set.csv``.
 STUDY_READING = ("scan_best", ("gaussian", "width", "shared", "scaled", "none", "basis", 1.0))
-#: The plain reading of the text, one click away: independent U(-k, k) on every coordinate of
-#: every point, on the first guess of the rig.
-PLAIN_READING = ("guess_60cm", ("uniform", "half-width", "independent", "scaled", "none", "all",
-                                1.0))
+#: The plain reading of the text, one click away (:data:`~..simulated.protocol.PLAIN`):
+#: independent U(-k, k) on every coordinate of every point, drawn afresh at each level, on the
+#: rig set in advance.
+PLAIN_READING = (_PLAIN[0], tuple(_PLAIN[1].factors().values()))
 
 
 def buttons_standing(tests=None, directory=None) -> str:

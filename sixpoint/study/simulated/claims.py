@@ -16,7 +16,7 @@ from scipy import stats
 from ...error_model import invariant_jacobian
 from .experiments import NOISE_LEVELS, TABLE_I_TRIPLETS, ground_truth
 from .noise_readings import TABLE_NOISE_TRIPLETS, noise_covariance
-from .protocol import Reading, simulate, views_at
+from .protocol import PLAIN as _PLAIN, Reading, simulate, views_at
 
 __all__ = ["CLAIMS", "PAPER_PROBLEMS", "SHOWN", "NOTICED", "PRACTICAL", "claim_verdicts",
            "claims_table", "practical_verdicts", "set_verdicts", "set_row", "PLAIN",
@@ -231,10 +231,8 @@ def set_verdicts(readings: pd.DataFrame, rigs: dict, draws=1000, rng=3,
     return pd.DataFrame.from_records(rows)
 
 
-#: The plain reading of the text, judged beside the set: uniform noise in +-k (half-width k),
-#: independent across views and points, one draw scaled by k, no rounding, every point, image
-#: scale 1, on the rig set in advance.
-PLAIN = ("guess_60cm", Reading(levels="scaled"))
+#: The plain reading of the text and its rig, judged beside the set (:data:`.protocol.PLAIN`).
+PLAIN = _PLAIN
 
 
 def _verdict(holds) -> str:

@@ -30,19 +30,16 @@ import pandas as pd
 
 from ..paper_tables import (NOISE_LEVELS, PAPER_DIR, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS,
                             ground_truth)
-from .protocol import Reading, simulate, views_at
+from .protocol import PLAIN as _PLAIN, Reading, simulate, views_at
 
 __all__ = ["PLAIN", "PLAIN_RIG", "VERDICTS", "COLUMNS", "printed_values", "entry_samples",
            "band", "reading_bands", "set_members", "FIT_RIG", "fit_values", "fit_tolerance",
            "printed_entries", "entries_summary"]
 
-#: The plain reading of the text: independent U(-k, k) on every coordinate of every point,
-#: one draw per view scaled by k, at the search's image scale 1 (a 50 cm object fills the
-#: image) (:data:`sixpoint.study.labels.PLAIN_READING`).  Entry by entry its bands are those
-#: of fresh draws per level (``Reading()``): only the joint law across levels differs.
-PLAIN = Reading(levels="scaled")
-#: The plain reading's rig: the rig set in advance.
-PLAIN_RIG = "guess_60cm"
+#: The plain reading of the text and its rig (:data:`.protocol.PLAIN`): independent U(-k, k)
+#: on every coordinate of every point, a fresh draw at each level, at the search's image scale 1
+#: (a 50 cm object fills the image), on the rig set in advance.
+PLAIN_RIG, PLAIN = _PLAIN
 
 #: The verdict on one printed entry, and what each word means.
 VERDICTS = {

@@ -69,12 +69,14 @@ def printed_claims() -> pd.DataFrame:
     rows = [("graceful", graceful, f"Table {names[at_fall[0]]}'s error at "
              f"+-{NOISE_LEVELS[at_fall[1]]} px is {ratio[at_fall]:.2g} times that at "
              f"+-{NOISE_LEVELS[at_fall[1] + 1]} px, at most 1.25 allowed"),
-            ("true_found", bool(np.all(every < 0.1)), f"largest {every.max():.2g}"),
+            ("true_found", bool(np.all(every < 0.1)),
+             f"largest relative error {every.max():.2g}, below 0.1 needed"),
             ("uniqueness", unique, f"asterisks on 1,2,3: {int(stars[0].sum())}, on 7,8,9: "
              f"{int(stars[2].sum())}, on 4,5,6 up to +-3.5 px: {int(stars[1][up_to].sum())} of "
              f"{int(up_to.sum())}"),
-            ("triplets_alike", factor <= NOTICED, f"factor {factor:.2g}"),
-            ("distance_helps", rho < -0.3, f"Spearman {rho:.2f}"),
+            ("triplets_alike", factor <= NOTICED, f"largest over smallest relative error at "
+             f"+-1.5 px {factor:.2g}, at most {NOTICED:g}"),
+            ("distance_helps", rho < -0.3, f"Spearman {rho:.2f}, below -0.3 needed"),
             ("three_views_beat_two", None, "not printed")]
     return pd.DataFrame([{"claim": c, "criterion": PRINTED_CRITERIA[c], "printed": p,
                           "number": n} for c, p, n in rows])

@@ -3,7 +3,8 @@
 The text says of the rig: the camera "moved through nine different viewing positions, spaced at
 10 degree intervals around the calibration object.  The intervals between the first three views
 are slightly bigger than the second three views, and the second three views bigger than the
-third three ones"; the images are 512 x 512; the object is "about 50 cm".  The constraints read
+third three ones"; the object is "about 50 cm^3".  Sec. VI-A does not give the images' size;
+the study takes the real sequence's 512 x 512 (Sec. VI-B).  The constraints read
 from it, each with its tolerance and the reason for it (:data:`CONSTRAINTS`):
 
 - each interval, the angle two successive camera centres subtend at the object, lies in
@@ -41,7 +42,8 @@ __all__ = ["INTERVAL_DEG", "IMAGE_PX", "FILLS", "CONSTRAINTS", "REBUILT_BY", "IN
 
 #: The range an interval seen from the object may take: "10 degree" at one significant figure.
 INTERVAL_DEG = (5.0, 15.0)
-#: The image's width and height, px (Sec. VI-A.1: 512 x 512 images).
+#: The image's width and height, px.  Sec. VI-A does not state the simulated images' size; the
+#: study takes the 512 x 512 of the real sequence (Sec. VI-B: "the original 512x512 images").
 IMAGE_PX = 512
 #: The image scales the crossed search uses (:data:`~.protocol.FACTORS` ``fill``).
 FILLS = (1.0, 0.5, 0.25)
@@ -206,7 +208,8 @@ def rig_standing(labels=None, names=None) -> pd.DataFrame:
             why.append(f"points {worst:.1f} to {most:.1f} px at fill {', '.join(outside)}, "
                        f"outside the {IMAGE_PX} px image")
         if geometry and abs(first - second) < 0.05 and abs(second - third) < 0.05:
-            why.append(f"the three groups equal ({first:.1f} degrees), not 'slightly bigger'")
+            why.append(f"kept, but only at the limit: the three groups equal ({first:.1f} degrees), "
+                       "none 'slightly bigger'")
         row["inside the text"] = ("yes" if len(inside) == len(FILLS)
                                   else f"at fill {', '.join(f'{f:g}' for f in inside)}"
                                   if inside else "no")

@@ -96,11 +96,11 @@ def statistics(sample) -> tuple:
     >>> round(10 ** printed["spread_I"], 5), values["counts_II"].shape
     (0.00827, (5,))
     """
-    from .protocol.fingerprints import _printed_tables, _statistics, paper_fingerprints
-    from .protocol.pvalues import _pattern_loglik
+    from .protocol.fingerprints import _statistics, paper_fingerprints
+    from .protocol.pvalues import pattern_logliks
     printed = {k: v for k, v in paper_fingerprints().items() if k in STATISTICS}
     values = {k: np.asarray(v, float) for k, v in _statistics(sample).items() if k in STATISTICS}
-    own, observed = _pattern_loglik(sample["two_counts"], _printed_tables()["two_counts"])
+    own, observed = pattern_logliks(sample)["counts_II"]
     printed["counts_II"], values["counts_II"] = observed, np.asarray(own, float)
     return printed, values
 
@@ -156,7 +156,8 @@ def table_tests(tests, row, search=None, rerun=None, sample=None) -> pd.DataFram
         reading's realisations), ``p`` and ``draws`` (the search's p for the reading and its
         realisations), ``smallest`` (the smallest p they allow), ``recomputed`` (the p of the
         realisations simulated here), ``p_rerun`` and ``draws_rerun`` (the rerun's, NaN where
-        the reading was not judged again) and ``fails`` (p < 0.05).
+        the reading was not judged again) and ``fails`` (the last look's p below 0.05: the
+        rerun's where there is one).
 
     Raises
     ------
@@ -170,7 +171,7 @@ def table_tests(tests, row, search=None, rerun=None, sample=None) -> pd.DataFram
     ...
     ValueError: `tests` must be p_ and a fingerprint of STATISTICS, got ['p_all']
     """
-    from .protocol import load_search
+    from .protocol import ALPHA, load_search
     from .protocol.confidence import CONFIDENCE_FILE
     from .protocol.pvalues import two_sided_p
     if not all(c.removeprefix("p_") in STATISTICS for c in tests):
@@ -204,5 +205,5 @@ def table_tests(tests, row, search=None, rerun=None, sample=None) -> pd.DataFram
             "smallest": smallest_p(test, draws), "recomputed": recomputed,
             "p_rerun": float(again[column]) if again is not None else np.nan,
             "draws_rerun": int(again["draws"]) if again is not None else np.nan,
-            "fails": bool(p < 0.05)})
+            "fails": bool((float(again[column]) if again is not None else p) < ALPHA)})
     return pd.DataFrame.from_records(records)

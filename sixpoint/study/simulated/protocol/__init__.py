@@ -26,8 +26,8 @@ choice, its validation; ``python -m sixpoint.study.simulated.protocol`` runs it)
 :mod:`.verdict`, and :mod:`.confidence` (the set of readings not rejected).
 """
 
-from .readings import (Reading, crossed_readings, scaled_views, views_at, simulate, simulate_many,
-                       FACTORS)
+from .readings import (Reading, PLAIN, crossed_readings, scaled_views, views_at, simulate,
+                       simulate_many, FACTORS)
 from .fingerprints import (paper_fingerprints, FINGERPRINTS, SELECTION, VALIDATION)
 from .pvalues import (two_sided_p, combined_p, judge_reading, P_FLOORS, p_floor)
 from .search import (SEARCH_DRAWS, SEARCH_SEED, search, summary_by_rig, passing_levels,
@@ -35,14 +35,14 @@ from .search import (SEARCH_DRAWS, SEARCH_SEED, search, summary_by_rig, passing_
                      load_search, format_search, FAMILIES, SEARCH_FILE)
 from .verdict import (entry_bands, entry_verdicts, search_verdict)
 from .confidence import (ALPHA, amplitude, distinct_readings, confirm, confidence_set,
-                         excluded_levels, set_summary)
+                         excluded_levels, set_summary, plain_look)
 from .command import main
 
 __all__ = [
-    "Reading", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many",
+    "Reading", "PLAIN", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many",
     "FACTORS", "paper_fingerprints", "FINGERPRINTS", "SELECTION", "VALIDATION", "two_sided_p",
     "combined_p", "judge_reading", "P_FLOORS", "p_floor", "SEARCH_DRAWS", "SEARCH_SEED", "search",
     "summary_by_rig", "passing_levels", "best_readings", "validate", "judged_readings", "independent_counterpart",
     "choose", "load_search", "format_search", "main", "FAMILIES", "SEARCH_FILE", "entry_bands",
     "entry_verdicts", "search_verdict", "ALPHA", "amplitude", "distinct_readings", "confirm",
-    "confidence_set", "excluded_levels", "set_summary"]
+    "confidence_set", "excluded_levels", "set_summary", "plain_look"]

@@ -9,7 +9,7 @@ import sys
 
 from ...report import FIGURES_DIR
 from ..rig import load_rigs
-from .confidence import CONFIDENCE_FILE, CONFIRM_DRAWS, confirm, distinct_readings
+from .confidence import CONFIDENCE_FILE, CONFIRM_DRAWS, confirm, distinct_readings, plain_look
 from .search import SEARCH_DRAWS, SEARCH_FILE, SEARCH_SEED, format_search, search
 
 __all__ = ["main"]
@@ -18,8 +18,9 @@ __all__ = ["main"]
 def main(argv=None) -> int:
     """``python -m sixpoint.study.simulated.protocol [--draws N] [--out DIR]``: the full crossed
     search on every labelled rig, written to ``DIR/noise_readings.csv``, and the readings whose
-    ``p_all`` lies near the threshold judged again on 300 and 1000 realisations
-    (``DIR/noise_confidence.csv``, :func:`.confidence.confirm`); ``make reproduce`` runs it
+    ``p_all`` lies near the threshold judged again on 300 and 1000 realisations, with the plain
+    reading on 1000 (``DIR/noise_confidence.csv``, :func:`.confidence.confirm`,
+    :func:`.confidence.plain_look`); ``make reproduce`` runs it
     before the notebooks that read it, with a progress bar on standard error.
 
     Examples
@@ -51,6 +52,8 @@ def main(argv=None) -> int:
                     progress=lambda groups: tqdm(groups, desc="near the threshold, again",
                                                  file=sys.stderr,
                                                  mininterval=0.1 if sys.stderr.isatty() else 10))
+    again = plain_look(again, load_rigs(), draws=max(args.draws, CONFIRM_DRAWS),
+                       workers=args.workers)
     (args.out / CONFIDENCE_FILE).write_text(format_search(again))
     print(f"{len(again)} readings near the threshold judged again, written to "
           f"{args.out / CONFIDENCE_FILE}")

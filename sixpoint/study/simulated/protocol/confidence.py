@@ -22,12 +22,12 @@ import numpy as np
 import pandas as pd
 
 from ..rig_standing import inside_the_text
-from .readings import FACTORS
+from .readings import FACTORS, PLAIN
 from .search import _judged, _pairs
 
 __all__ = ["ALPHA", "CONFIRM_DRAWS", "CONFIRM_RANGE", "SECOND_DRAWS", "CONFIDENCE_FILE",
            "amplitude", "borderline", "distinct_readings", "confirm", "confidence_set",
-           "excluded_levels", "set_summary"]
+           "excluded_levels", "set_summary", "plain_look"]
 
 ALPHA = 0.05
 #: Realisations of the last look, and the range of first-look p that goes to it directly:
@@ -154,6 +154,27 @@ def confirm(table: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers
     out = pd.concat(looks, ignore_index=True)
     order = pd.MultiIndex.from_frame(table[_KEY]).get_indexer(pd.MultiIndex.from_frame(out[_KEY]))
     return out.iloc[np.argsort(order, kind="stable")].reset_index(drop=True)
+
+
+def plain_look(rerun: pd.DataFrame, rigs: dict, draws=CONFIRM_DRAWS, rng=3, workers=1,
+               plain=PLAIN) -> pd.DataFrame:
+    """``rerun`` (rows of :func:`confirm`) with the plain reading (``plain``: rig label and
+    :class:`~.readings.Reading`) judged on ``draws`` realisations (seed ``rng``) in place of any
+    look it had.  The tables' verdicts read the plain reading's p-values, so they carry the Monte
+    Carlo error of ``draws`` realisations, not of the search's first look.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.rig import load_rigs
+    >>> again = plain_look(pd.DataFrame(columns=_KEY), load_rigs(), draws=20)
+    >>> again.loc[0, "rig"], int(again.loc[0, "draws"])
+    ('guess_60cm', 20)
+    """
+    rig, reading = plain
+    look = _judged([(rig, reading)], rigs, draws, rng, workers).assign(draws=draws)
+    kept = rerun[~_rows_in(rerun, look)] if len(rerun) else rerun
+    frames = [f for f in (kept, look) if len(f)]
+    return pd.concat(frames, ignore_index=True)
 
 
 def _rows_in(table, rows):

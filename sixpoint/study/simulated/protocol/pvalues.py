@@ -90,6 +90,29 @@ def _own_two_sided(sample):
     return p
 
 
+def pattern_logliks(sample, printed=None) -> dict:
+    """The two patterns' log-likelihoods, ``name -> (per realisation (draws,), printed)``: the
+    asterisks of Tables I (its rows with consistent asterisks) and III-V, and Table II's root
+    counts, each judged against the realisations of ``sample`` (:func:`~.readings.simulate`);
+    ``printed`` defaults to the printed tables.
+
+    Examples
+    --------
+    >>> from sixpoint.study.simulated.experiments import exact_views
+    >>> from sixpoint.study.simulated.protocol import Reading, simulate
+    >>> own, observed = pattern_logliks(simulate(exact_views(), Reading(), draws=5))["asterisks"]
+    >>> own.shape
+    (5,)
+    """
+    printed = _printed_tables() if printed is None else printed
+    consistent, _, _ = _asterisk_mask()
+    pattern = np.concatenate([sample["one_unique"][:, consistent],
+                              sample["noise_unique"].reshape(len(sample["one"]), -1)], axis=1)
+    observed = np.concatenate([printed["one_unique"][consistent], printed["noise_unique"].ravel()])
+    return {"asterisks": _pattern_loglik(pattern.astype(int), observed.astype(int)),
+            "counts_II": _pattern_loglik(sample["two_counts"], printed["two_counts"])}
+
+
 def _pattern_loglik(sample, observed):
     """Log-likelihood of each realisation's pattern (n, J) of categorical entries and of the
     observed pattern (J,), under the realisations' own frequencies (add-half smoothing)."""
@@ -152,13 +175,9 @@ def judge_reading(sample: dict) -> dict:
     for name, values in statistics.items():
         p[name] = two_sided_p(values, paper[name])
         own[name] = _own_two_sided(values)
-    consistent, _, _ = _asterisk_mask()
-    pattern = np.concatenate([sample["one_unique"][:, consistent],
-                              sample["noise_unique"].reshape(len(sample["one"]), -1)], axis=1)
-    observed = np.concatenate([printed["one_unique"][consistent], printed["noise_unique"].ravel()])
-    own_ll, observed_ll = _pattern_loglik(pattern.astype(int), observed.astype(int))
+    own_ll, observed_ll = pattern_logliks(sample, printed)["asterisks"]
     p["asterisks"], own["asterisks"] = _pattern_p(own_ll, observed_ll)
-    own_ll, observed_ll = _pattern_loglik(sample["two_counts"], printed["two_counts"])
+    own_ll, observed_ll = pattern_logliks(sample, printed)["counts_II"]
     p["counts_II"], own["counts_II"] = _pattern_p(own_ll, observed_ll)
     result = {f"p_{name}": p[name] for name in FINGERPRINTS}
     for label, names in (("selection", SELECTION), ("validation", VALIDATION),

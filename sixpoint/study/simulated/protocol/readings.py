@@ -22,7 +22,7 @@ from ....batch import solve_three_views_batch
 from ...paper_tables import NOISE_LEVELS, TABLE_I_TRIPLETS, TABLE_II_TRIPLETS, ground_truth
 from ..noise_readings import NoiseReading, TABLE_NOISE_TRIPLETS, _experiment_problems
 
-__all__ = ["Reading", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many", "FACTORS"]
+__all__ = ["Reading", "PLAIN", "crossed_readings", "scaled_views", "views_at", "simulate", "simulate_many", "FACTORS"]
 
 #: The factors the text leaves open and the levels tried for each (crossed).
 FACTORS = {
@@ -79,6 +79,13 @@ class Reading:
 
     def factors(self) -> dict:
         return {factor: getattr(self, factor) for factor in FACTORS}
+
+
+#: The text's plain reading and its rig: uniform noise in +-k (half-width k), independent across
+#: views, points and levels (a fresh draw at each level), no rounding, every point, image scale 1,
+#: on the rig set in advance.  Each of these is the text's word or the default where it is
+#: silent; none is read off the printed tables.
+PLAIN = ("guess_60cm", Reading())
 
 
 def crossed_readings() -> list:
