@@ -124,5 +124,12 @@ def search_verdict(table: pd.DataFrame, validated: pd.DataFrame, alpha=0.05) -> 
 
 
 def _weakest(row, names):
-    name = min(names, key=lambda n: row[f"p_{n}"])
-    return f"{name} (p = {row[f'p_{name}']:.3f})"
+    """The test of ``names`` with the smallest p in ``row``, every one of them where several
+    share it (at the floor of the realisations they often do).
+
+    >>> _weakest({"p_a": 0.001, "p_b": 0.001, "p_c": 0.2}, ["a", "b", "c"])
+    'a and b (p = 0.001)'
+    """
+    low = min(row[f"p_{n}"] for n in names)
+    tied = [n for n in names if row[f"p_{n}"] == low]
+    return f"{' and '.join(tied)} (p = {low:.3f})"
