@@ -263,6 +263,16 @@ def reading_words(members) -> list:
             "III and IV, and predicted for Tables II and V."]
 
 
+def _table_entries(name, entries, members):
+    """``(members, entries)`` for Table ``name``: the readings not ruled out and the printed
+    entries beside their bands (each computed where omitted)."""
+    if name not in _NUMBER:
+        raise ValueError(f"`name` must be one of {list(_NUMBER)}, got {name!r}")
+    from .simulated import entries as en
+    members = en.set_members() if members is None else tuple(members)
+    return members, (en.printed_entries(members=members) if entries is None else entries)
+
+
 def table_layout(name, entries=None, members=None) -> list:
     """Table ``name`` (I-V) in the paper's layout, as lines under about 110 columns: its rows
     in the paper's order (Table I's mean, sigma and sigma/mean rows too), each printed entry
@@ -285,11 +295,8 @@ def table_layout(name, entries=None, members=None) -> list:
     ...
     ValueError: `name` must be one of ['I', 'II', 'III', 'IV', 'V'], got 'VIII'
     """
-    if name not in _NUMBER:
-        raise ValueError(f"`name` must be one of {list(_NUMBER)}, got {name!r}")
+    members, entries = _table_entries(name, entries, members)
     from .simulated import entries as en
-    members = en.set_members() if members is None else tuple(members)
-    entries = en.printed_entries(members=members) if entries is None else entries
     half = en.printed_values()["half_unit"].to_numpy()
     table = entries.assign(half_unit=half)
     table = table[table["table"] == name]
@@ -492,12 +499,9 @@ def paper_layout(name, entries=None, members=None, tests=None, verdict=()) -> li
     ...
     ValueError: `name` must be one of ['I', 'II', 'III', 'IV', 'V'], got 'VI'
     """
-    if name not in _NUMBER:
-        raise ValueError(f"`name` must be one of {list(_NUMBER)}, got {name!r}")
-    from .simulated import side_by_side as sb
+    members, entries = _table_entries(name, entries, members)
     from .simulated import entries as en
-    members = en.set_members() if members is None else tuple(members)
-    entries = en.printed_entries(members=members) if entries is None else entries
+    from .simulated import side_by_side as sb
     tests = own_tests(name) if tests is None else tests
     records = sb.entry_records(name, entries)
     rerun = tests["draws_rerun"].dropna()
