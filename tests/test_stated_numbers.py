@@ -118,6 +118,8 @@ STATED = [
     (r"between (\d+) and (\d+) degrees", lambda m: (float(m[1]), float(m[2])) ==
      rig_standing.INTERVAL_DEG),
     (r"the (\d+) px image", lambda m: int(m[1]) == rig_standing.IMAGE_PX),
+    (r"a (\d+) cm object fills", lambda m: float(m[1]) == rig_standing._OBJECT_CM),
+    (r"image scale (1)\b", lambda m: float(m[1]) == summary.PLAIN_ROW["fill"]),
     # the fit's parameters and what it saw
     (r"It has (\d+) parameters", lambda m: int(m[1]) == int(_fit("parameters"))),
     (r"the (\d+) distinct values", lambda m: int(m[1]) == int(_fit("fitted_entries"))),
