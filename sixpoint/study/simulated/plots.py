@@ -11,7 +11,7 @@ from .rig import load_rig_parameters, rig_centres
 from ..report import significant
 
 __all__ = ["plot_rig", "plot_noise_sweep", "plot_unique_share", "plot_distance", "plot_search", "plot_entry_bands", "plot_profiles",
-           "plot_printed_entries", "plot_identifiability"]
+           "plot_printed_entries"]
 
 NAMES = ("alpha", "beta", "gamma")
 
@@ -299,48 +299,4 @@ def plot_printed_entries(entries):
                     "(a band holds the printed value where it crosses the black line)",
                     fontsize=10)
     figure.tight_layout(rect=(0, 0.035, 1, 1))
-    return figure
-
-
-def plot_identifiability(table):
-    """The two spectra of the fit's appendix side by side: left, the Jacobian's singular values
-    relative to the largest, with the tolerance below which a direction counts as null (null
-    ones drawn at the tolerance, hollow); right, each printed series' singular values with the
-    fit's rms residual.
-
-    ``table``: :func:`sixpoint.study.simulated.fit.identifiability.identifiability_table`.
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> table = pd.DataFrame({"spectrum": ["Jacobian of the fitted values"] * 2 + ["Table III"],
-    ...                       "n": [1, 2, 1], "singular value": [1.0, float("nan"), 0.07],
-    ...                       "level": [1e-7, 1e-7, 4.5e-4], "above level": [True, False, True]})
-    >>> [ax.get_yscale() for ax in plot_identifiability(table).axes]
-    ['log', 'log']
-    """
-    figure, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
-    jacobian = table[table["spectrum"] == "Jacobian of the fitted values"]
-    level = float(jacobian["level"].iloc[0])
-    seen = jacobian[jacobian["above level"]]
-    left.semilogy(seen["n"], seen["singular value"], "o", markersize=4, label="identified")
-    null = jacobian[~jacobian["above level"]]
-    left.semilogy(null["n"], np.full(len(null), level), "o", markersize=4, mfc="none",
-                  color="tab:red", label="null (below the tolerance)")
-    left.axhline(level, color="grey", lw=0.8, ls="--")
-    left.set_xlabel("direction (largest first)")
-    left.set_ylabel("singular value / largest")
-    left.set_title("Jacobian of the 51 fitted values, 22 parameters", fontsize=9)
-    left.legend(fontsize=7)
-    for name, series in table[table["spectrum"] != "Jacobian of the fitted values"].groupby(
-            "spectrum"):
-        right.semilogy(series["n"], series["singular value"], "o-", markersize=4, label=name)
-        residual = float(series["level"].iloc[0])
-    right.axhline(residual, color="grey", lw=0.8, ls="--", label="the fit's rms residual")
-    right.set_xticks([1, 2, 3])
-    right.set_xlabel("singular value number")
-    right.set_ylabel("singular value")
-    right.set_title("Printed deviations, 6 levels x 3 invariants", fontsize=9)
-    right.legend(fontsize=7)
-    figure.tight_layout()
     return figure
