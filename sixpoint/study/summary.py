@@ -193,7 +193,7 @@ def _table_rows(directory):
         regenerated += [f"{in_plain} of {len(mine)} printed numbers in the plain reading's 95 % "
                         "band",
                         f"{len(passing)} of the {len(members)} readings not ruled out pass the "
-                        "table's tests, on rigs chosen on the printed tables"]
+                        "table's tests" + _on_rigs(passing)]
         regenerated += [f"the appendix's fit predicts {h[len(f'Table {table}, '):]}: hits "
                         f"{line['agree']}, misses {line['miss'].split(' of ')[0]}; "
                         f"{line['baseline']}: {line['baseline agrees']}; random patterns of the "
@@ -213,6 +213,12 @@ def _table_rows(directory):
                      "regenerated here": "; ".join(regenerated), "verdict": verdict, "why": why,
                      "notebook": "02, 08, 10, 11" if table in ("I", "II") else "03, 08, 10, 11"})
     return rows
+
+
+def _on_rigs(readings) -> str:
+    """", on the grid-picked rig": the rigs ``readings`` sit on, in words (empty for none)."""
+    rigs = list(dict.fromkeys(readings["rig"]))
+    return f", on {' and '.join(RIGS[r] for r in rigs)}" if rigs else ""
 
 
 def _effect_size(column, plain, entries) -> str:
