@@ -175,10 +175,8 @@ def judge_reading(sample: dict) -> dict:
     for name, values in statistics.items():
         p[name] = two_sided_p(values, paper[name])
         own[name] = _own_two_sided(values)
-    own_ll, observed_ll = pattern_logliks(sample, printed)["asterisks"]
-    p["asterisks"], own["asterisks"] = _pattern_p(own_ll, observed_ll)
-    own_ll, observed_ll = pattern_logliks(sample, printed)["counts_II"]
-    p["counts_II"], own["counts_II"] = _pattern_p(own_ll, observed_ll)
+    for name, (own_ll, observed_ll) in pattern_logliks(sample, printed).items():
+        p[name], own[name] = _pattern_p(own_ll, observed_ll)
     result = {f"p_{name}": p[name] for name in FINGERPRINTS}
     for label, names in (("selection", SELECTION), ("validation", VALIDATION),
                          ("all", tuple(FINGERPRINTS))):
